@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(intervote VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Behaviour-based action selection by voting over continuous alternatives")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(INTERVOTE_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(INTERVOTE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(INTERVOTE_BUILD_CLI "Build the intervote program" ON)
+option(INTERVOTE_WERROR "Treat warnings as errors" OFF)
+
+include(GNUInstallDirs)
+
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# Warnings for the project's own targets only.
+add_library(intervote_warnings INTERFACE)
+target_compile_options(intervote_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion $<$<BOOL:${INTERVOTE_WERROR}>:-Werror>)
+
+add_subdirectory(src)
+if(INTERVOTE_BUILD_CLI)
+  add_subdirectory(src/cli)
+endif()
+
+if(INTERVOTE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(INTERVOTE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+# Package: find_package(intervote CONFIG) gives intervote::core.
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/intervote DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_BINARY_DIR}/include/intervote DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT intervoteTargets NAMESPACE intervote::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/intervote)
+configure_package_config_file(cmake/intervoteConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/intervoteConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/intervote)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/intervoteConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/intervoteConfig.cmake
+              ${PROJECT_BINARY_DIR}/intervoteConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/intervote)

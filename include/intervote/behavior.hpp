@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "intervote/alternative.hpp"
+#include "intervote/restriction.hpp"
+
+namespace intervote {
+
+// One concurrent behaviour: what it proposes (the paper's fairness is at most one alternative;
+// a discrete method may give more), what it restricts, and — by ranking the agenda with its
+// preference measure — how it votes. Every behaviour casts a ballot, even one that proposes
+// nothing or whose proposal was removed.
+struct Behavior {
+  std::string name;
+  std::vector<Alternative> proposals;
+  std::vector<RestrictionPtr> restrictions;
+};
+
+}  // namespace intervote

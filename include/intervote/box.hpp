@@ -1,0 +1,47 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "intervote/domain.hpp"
+#include "intervote/interval.hpp"
+
+namespace intervote {
+
+// A point of the action space, one value per component in domain order.
+using Point = std::vector<double>;
+// A closed box, one interval per component in domain order.
+using Box = std::vector<Interval>;
+
+// Checks a box built in C++: one interval per component, finite, lo <= hi, an arc stored as
+// Interval says (lo in [min, min + P), width at most P); with `within_domain` also inside the
+// domain. Throws InputError naming `field`.
+void check_box(const Domain& d, const Box& b, bool within_domain, const std::string& field);
+// The whole domain as a box.
+Box whole(const Domain& d);
+bool contains(const Domain& d, const Box& b, const Point& x);
+bool intersects(const Domain& d, const Box& a, const Box& b);
+// Product of the widths: 0 for a box that is degenerate on some component.
+double volume(const Box& b);
+// Number of components on which the box has positive width.
+std::size_t dimension(const Box& b);
+Point midpoint(const Domain& d, const Box& b);
+// The point of b nearest to x (per component; geodesic on circles).
+Point nearest(const Domain& d, const Box& b, const Point& x);
+// Euclidean distance with each component divided by its width (geodesic on circles).
+double normalized_distance(const Domain& d, const Point& a, const Point& b);
+
+// cl(a \ r), peeled in component order (DESIGN §3.2): the parts of a outside r along component
+// 1, then inside r's slab of component 1 the parts outside r along component 2, and so on.
+// Appends at most 2n boxes (a few more on circles, where a slab may have two arcs) to `out`.
+void subtract(const Domain& d, const Box& a, const Box& r, std::vector<Box>& out);
+// a ∩ k, appended to `out` (several boxes only when an arc meets an arc twice).
+void intersect(const Domain& d, const Box& a, const Box& k, std::vector<Box>& out);
+// The interval hull of boxes (the smallest box containing them all).
+Box hull(const Domain& d, const std::vector<Box>& boxes);
+
+// Canonical order of boxes (DESIGN §3.3): lower bounds lexicographically in component order,
+// then upper bounds.
+bool canonical_less(const Box& a, const Box& b);
+
+}  // namespace intervote

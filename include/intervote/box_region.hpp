@@ -1,0 +1,35 @@
+#pragma once
+
+#include <vector>
+
+#include "intervote/region.hpp"
+
+namespace intervote {
+
+// A union of closed boxes, pairwise disjoint up to their boundaries: the exact result of
+// applying box restrictions to a box (DESIGN §3.1–3.2).
+class BoxRegion final : public Region {
+ public:
+  BoxRegion(std::shared_ptr<const Domain> domain, std::vector<Box> boxes);
+  BoxRegion(std::shared_ptr<const Domain> domain, Box box);
+
+  const std::vector<Box>& boxes() const { return boxes_; }
+
+  std::string_view kind() const override { return "box"; }
+  bool empty() const override { return boxes_.empty(); }
+  Box hull() const override;
+  bool contains(const Point& x) const override;
+  double measure() const override;
+  std::size_t size() const override { return boxes_.size(); }
+  std::vector<RegionPtr> pieces() const override;
+  std::vector<RegionPtr> cells() const override;
+  RegionPtr keep(const Box& k) const override;
+  RegionPtr forbid(const Box& r) const override;
+  std::optional<Point> sample(Rng& rng) const override;
+  std::optional<Point> nearest(const Point& x) const override;
+
+ private:
+  std::vector<Box> boxes_;
+};
+
+}  // namespace intervote

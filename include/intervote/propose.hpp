@@ -1,0 +1,41 @@
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "intervote/behavior.hpp"
+#include "intervote/options.hpp"
+
+namespace intervote {
+
+// One alternative entering the restriction phase, with its provenance.
+struct Candidate {
+  std::size_t behavior = 0;
+  std::size_t proposal = 0;  // index into that behaviour's proposals
+  Box box;
+};
+
+// Phase 1 of Algorithm 1 under a method's choices (DESIGN §5).
+struct Proposals {
+  // preferred[b]: behaviour b's proposals as it will measure the agenda against them.
+  std::vector<std::vector<Alternative>> preferred;
+  // The alternatives put on the agenda (a Joker proposal becomes several).
+  std::vector<Candidate> candidates;
+};
+
+// discrete: each proposed interval becomes its midpoint. Indifference: domain (kept as the
+// whole component), current (becomes the current value, which the behaviour then prefers;
+// throws InputError on "current" without one), joker (completed by the Cartesian product with
+// the distinct values the other behaviours' alternatives give that component, in ascending
+// order — the current value, or else the component's midpoint, when no other gives one).
+Proposals propose(const Domain& d, const std::vector<Behavior>& behaviors, AlternativeForm form,
+                  Indifference indifference, const std::optional<Point>& current);
+
+// The median of a region's hull, repaired into the region (its nearest point) when the region
+// is not convex: the median-before transform and the median point selector.
+std::optional<Point> median_point(const Region& r);
+// The same, with the region's hull already at hand.
+std::optional<Point> median_point(const Region& r, const Box& hull);
+
+}  // namespace intervote

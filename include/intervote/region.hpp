@@ -1,0 +1,59 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "intervote/box.hpp"
+#include "intervote/domain.hpp"
+
+namespace intervote {
+
+class Rng;
+class Region;
+// Regions are immutable once built, so they are shared freely (never across a mutation).
+using RegionPtr = std::shared_ptr<const Region>;
+
+// The exact set an alternative becomes once restrictions are applied: a closed subset of the
+// domain. The core has one kind (a union of boxes, BoxRegion); the solvers add polygon and
+// nonlinear kinds. The pipeline only talks to this interface.
+class Region {
+ public:
+  explicit Region(std::shared_ptr<const Domain> domain) : domain_(std::move(domain)) {}
+  virtual ~Region() = default;
+
+  const Domain& domain() const { return *domain_; }
+  const std::shared_ptr<const Domain>& domain_ptr() const { return domain_; }
+
+  // "box", "polygon", "nonlinear": what represents the set (printed in decisions).
+  virtual std::string_view kind() const = 0;
+  virtual bool empty() const = 0;
+  // Tight interval hull (on a circle the shortest arc covering the set).
+  virtual Box hull() const = 0;
+  virtual bool contains(const Point& x) const = 0;
+  // n-dimensional volume (0 for a set of lower dimension).
+  virtual double measure() const = 0;
+  // Size of the representation (boxes, polygons, cells): what the agenda cap counts.
+  virtual std::size_t size() const = 0;
+
+  // The connected pieces, in canonical order (DESIGN §3.3).
+  virtual std::vector<RegionPtr> pieces() const = 0;
+  // The finest natural parts (the boxes of a union of boxes), in canonical order.
+  virtual std::vector<RegionPtr> cells() const = 0;
+
+  // Region ∩ k and cl(region \ r) for a box: every kind supports the box algebra.
+  virtual RegionPtr keep(const Box& k) const = 0;
+  virtual RegionPtr forbid(const Box& r) const = 0;
+
+  // A point drawn uniformly from the set, or nullopt if the kind cannot draw one.
+  virtual std::optional<Point> sample(Rng& rng) const = 0;
+  // The point of the set nearest to x in normalized distance, or nullopt when empty.
+  virtual std::optional<Point> nearest(const Point& x) const = 0;
+
+ private:
+  std::shared_ptr<const Domain> domain_;
+};
+
+}  // namespace intervote

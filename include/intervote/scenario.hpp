@@ -1,0 +1,57 @@
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "intervote/behavior.hpp"
+#include "intervote/decision.hpp"
+#include "intervote/options.hpp"
+
+namespace intervote {
+
+// A decision problem as read from a scenario file (docs/scenario-format.md).
+struct Scenario {
+  std::shared_ptr<const Domain> domain;
+  std::optional<Point> current;
+  std::vector<Behavior> behaviors;
+  Options options;
+};
+
+// Reads scenario JSON. Restriction kinds are looked up by their key ("box" in the core); a
+// solver library adds its kinds ("polygon", "where") with add_restriction_kind.
+class ScenarioReader {
+ public:
+  // Builds the restriction a `{"keep"|"forbid": {KEY: spec}}` entry describes.
+  using RestrictionParser = std::function<RestrictionPtr(
+      const std::shared_ptr<const Domain>& domain, const nlohmann::json& spec, bool keep,
+      const std::string& field)>;
+
+  ScenarioReader();
+  void add_restriction_kind(std::string key, RestrictionParser parser);
+
+  // Throws InputError naming the offending field.
+  Scenario read(const nlohmann::json& j) const;
+  Scenario parse(std::string_view text) const;
+
+ private:
+  RestrictionPtr read_restriction(const std::shared_ptr<const Domain>& d,
+                                  const nlohmann::json& j, const std::string& field) const;
+  std::map<std::string, RestrictionParser, std::less<>> kinds_;
+};
+
+// Reads {"rule", "ties", "tiebreak", "seed"} over `base` (the keys not given keep its values).
+VoteOptions read_vote_options(const nlohmann::json& j, const std::string& field, VoteOptions base);
+
+// The decision as the CLI prints it: agenda, ballots, scores, winner, action, vetoes.
+nlohmann::ordered_json to_json(const Scenario& s, const Decision& d);
+// A number as JSON: integral values print as integers ("6", not "6.0").
+nlohmann::ordered_json json_number(double v);
+
+}  // namespace intervote

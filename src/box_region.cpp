@@ -1,0 +1,127 @@
+#include "intervote/box_region.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "intervote/random.hpp"
+
+namespace intervote {
+
+BoxRegion::BoxRegion(std::shared_ptr<const Domain> domain, std::vector<Box> boxes)
+    : Region(std::move(domain)), boxes_(std::move(boxes)) {
+  std::sort(boxes_.begin(), boxes_.end(), canonical_less);
+}
+
+BoxRegion::BoxRegion(std::shared_ptr<const Domain> domain, Box box)
+    : Region(std::move(domain)), boxes_{std::move(box)} {}
+
+Box BoxRegion::hull() const { return intervote::hull(domain(), boxes_); }
+
+bool BoxRegion::contains(const Point& x) const {
+  for (const Box& b : boxes_)
+    if (intervote::contains(domain(), b, x)) return true;
+  return false;
+}
+
+double BoxRegion::measure() const {
+  double m = 0;
+  for (const Box& b : boxes_) m += volume(b);
+  return m;
+}
+
+std::vector<RegionPtr> BoxRegion::pieces() const {
+  // Closed boxes that share a point belong to one connected piece (union-find).
+  const std::size_t n = boxes_.size();
+  std::vector<std::size_t> parent(n);
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (intersects(domain(), boxes_[i], boxes_[j])) parent[root(j)] = root(i);
+  std::vector<std::vector<Box>> groups;
+  std::vector<std::size_t> group_of(n, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t r = root(i);
+    if (group_of[r] == n) {
+      group_of[r] = groups.size();
+      groups.emplace_back();
+    }
+    groups[group_of[r]].push_back(boxes_[i]);
+  }
+  std::vector<RegionPtr> out;
+  out.reserve(groups.size());
+  for (auto& g : groups) out.push_back(std::make_shared<BoxRegion>(domain_ptr(), std::move(g)));
+  std::stable_sort(out.begin(), out.end(), [](const RegionPtr& a, const RegionPtr& b) {
+    return canonical_less(a->hull(), b->hull());
+  });
+  return out;
+}
+
+std::vector<RegionPtr> BoxRegion::cells() const {
+  std::vector<RegionPtr> out;
+  out.reserve(boxes_.size());
+  for (const Box& b : boxes_) out.push_back(std::make_shared<BoxRegion>(domain_ptr(), b));
+  return out;
+}
+
+RegionPtr BoxRegion::keep(const Box& k) const {
+  std::vector<Box> out;
+  for (const Box& b : boxes_) intersect(domain(), b, k, out);
+  return std::make_shared<BoxRegion>(domain_ptr(), std::move(out));
+}
+
+RegionPtr BoxRegion::forbid(const Box& r) const {
+  std::vector<Box> out;
+  for (const Box& b : boxes_) subtract(domain(), b, r, out);
+  return std::make_shared<BoxRegion>(domain_ptr(), std::move(out));
+}
+
+std::optional<Point> BoxRegion::sample(Rng& rng) const {
+  if (boxes_.empty()) return std::nullopt;
+  // Uniform over the boxes of highest dimension, by their volume in that dimension (the boxes
+  // overlap only on boundaries, so the draw is uniform on the union).
+  std::size_t top = 0;
+  for (const Box& b : boxes_) top = std::max(top, dimension(b));
+  std::vector<double> weight(boxes_.size(), 0.0);
+  double total = 0;
+  for (std::size_t i = 0; i < boxes_.size(); ++i) {
+    if (dimension(boxes_[i]) != top) continue;
+    double w = 1;
+    for (const Interval& s : boxes_[i])
+      if (!s.degenerate()) w *= s.width();
+    weight[i] = w;
+    total += w;
+  }
+  std::size_t pick = boxes_.size() - 1;
+  double u = rng.uniform() * total;
+  for (std::size_t i = 0; i < boxes_.size(); ++i) {
+    if (weight[i] == 0) continue;
+    pick = i;
+    if (u < weight[i]) break;
+    u -= weight[i];
+  }
+  const Box& b = boxes_[pick];
+  Point p(b.size());
+  for (std::size_t i = 0; i < b.size(); ++i)
+    p[i] = wrap(domain()[i], b[i].degenerate() ? b[i].lo : rng.uniform(b[i].lo, b[i].hi));
+  return p;
+}
+
+std::optional<Point> BoxRegion::nearest(const Point& x) const {
+  std::optional<Point> best;
+  double best_d = 0;
+  for (const Box& b : boxes_) {
+    Point p = intervote::nearest(domain(), b, x);
+    const double dist = normalized_distance(domain(), p, x);
+    if (!best || dist < best_d) {
+      best = std::move(p);
+      best_d = dist;
+    }
+  }
+  return best;
+}
+
+}  // namespace intervote

@@ -1,0 +1,47 @@
+#include "intervote/box_restriction.hpp"
+
+#include "intervote/error.hpp"
+
+namespace intervote {
+
+BoxRestriction::BoxRestriction(std::shared_ptr<const Domain> domain, Box box, Mode mode)
+    : domain_(std::move(domain)), box_(std::move(box)), mode_(mode) {
+  check_box(*domain_, box_, /*within_domain=*/false, "restriction");
+}
+
+std::shared_ptr<BoxRestriction> BoxRestriction::from_bounds(
+    std::shared_ptr<const Domain> domain,
+    const std::vector<std::pair<std::string, Interval>>& bounds, Mode mode,
+    const std::string& field) {
+  Box box = whole(*domain);
+  std::vector<bool> named(domain->size(), false);
+  for (const auto& [name, v] : bounds) {
+    const std::string f = field + "." + name;
+    const std::size_t i = domain->index(name, f);
+    if (named[i]) throw InputError(f, "component named twice");
+    named[i] = true;
+    box[i] = make_interval((*domain)[i], v.lo, v.hi, /*within_domain=*/false, f);
+  }
+  return std::make_shared<BoxRestriction>(std::move(domain), std::move(box), mode);
+}
+
+RegionPtr BoxRestriction::apply(const RegionPtr& region) const {
+  return mode_ == Mode::keep ? region->keep(box_) : region->forbid(box_);
+}
+
+bool BoxRestriction::admits(const Point& x) const {
+  if (mode_ == Mode::keep) return contains(*domain_, box_, x);
+  // x ∈ cl(F) = the complement of R's interior.
+  for (std::size_t i = 0; i < domain_->size(); ++i) {
+    const Component& c = (*domain_)[i];
+    const Interval& r = box_[i];
+    if (r.degenerate()) return true;
+    if (c.circular && r.width() >= c.width()) continue;  // the whole circle: interior everywhere
+    const double t = c.circular ? (wrap(c, x[i]) < r.lo ? wrap(c, x[i]) + c.width() : wrap(c, x[i]))
+                                : x[i];
+    if (!(r.lo < t && t < r.hi)) return true;
+  }
+  return false;
+}
+
+}  // namespace intervote

@@ -1,0 +1,47 @@
+// intervote: behaviour-based action selection by voting over continuous alternatives.
+// Exit status: 0 success (a locked decision included), 2 invalid input or usage,
+// 3 a documented limit reached (e.g. the agenda cap), 1 an internal error.
+#include <iostream>
+#include <new>
+#include <vector>
+
+#include "commands.hpp"
+#include "intervote/error.hpp"
+#include "intervote/version.hpp"
+
+int main(int argc, char** argv) {
+  using namespace intervote;
+  CLI::App app{"intervote: action selection by voting over continuous alternatives"};
+  app.set_version_flag("--version", std::string("intervote ") + kVersion);
+  app.require_subcommand(1);
+  std::vector<cli::Command> commands{cli::add_decide(app), cli::add_vote(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "intervote: " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  try {
+    for (const cli::Command& c : commands)
+      if (c.app->parsed()) return c.run();
+  } catch (const InputError& e) {
+    std::cerr << "intervote: " << e.what() << '\n';
+    return 2;
+  } catch (const LimitError& e) {
+    std::cerr << "intervote: " << e.what() << '\n';
+    return 3;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "intervote: out of memory\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "intervote: internal error: " << e.what() << '\n';
+    return 1;
+  }
+  return 2;
+}

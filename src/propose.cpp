@@ -1,0 +1,101 @@
+#include "intervote/propose.hpp"
+
+#include <algorithm>
+
+#include "intervote/error.hpp"
+
+namespace intervote {
+
+namespace {
+
+bool interval_less(const Interval& a, const Interval& b) {
+  return a.lo < b.lo || (a.lo == b.lo && a.hi < b.hi);
+}
+
+// Appends the Cartesian product of `values` over the joker components of `a`.
+void expand_jokers(const Alternative& a, const std::vector<bool>& joker,
+                   const std::vector<std::vector<Interval>>& values, std::size_t behavior,
+                   std::size_t proposal, std::vector<Candidate>& out) {
+  Box box = a.box;
+  std::vector<std::size_t> at(box.size(), 0);
+  for (;;) {
+    for (std::size_t i = 0; i < box.size(); ++i)
+      if (joker[i]) box[i] = values[i][at[i]];
+    out.push_back({behavior, proposal, box});
+    std::size_t i = 0;  // odometer over the joker components, last one fastest
+    for (i = box.size(); i-- > 0;) {
+      if (!joker[i]) continue;
+      if (++at[i] < values[i].size()) break;
+      at[i] = 0;
+    }
+    if (i == static_cast<std::size_t>(-1)) return;
+  }
+}
+
+}  // namespace
+
+Proposals propose(const Domain& d, const std::vector<Behavior>& behaviors, AlternativeForm form,
+                  Indifference indifference, const std::optional<Point>& current) {
+  Proposals p;
+  p.preferred.resize(behaviors.size());
+  for (std::size_t b = 0; b < behaviors.size(); ++b) {
+    for (const Alternative& given : behaviors[b].proposals) {
+      Alternative a = given;
+      for (std::size_t i = 0; i < d.size(); ++i) {
+        if (a.indifferent[i]) {
+          if (indifference == Indifference::current) {
+            if (!current)
+              throw InputError("current", "indifference 'current' needs a current value");
+            a.box[i] = {(*current)[i], (*current)[i]};
+            a.indifferent[i] = false;
+          }
+          continue;
+        }
+        if (form == AlternativeForm::discrete) {
+          const double m = midpoint(d[i], a.box[i]);
+          a.box[i] = {m, m};
+        }
+      }
+      p.preferred[b].push_back(std::move(a));
+    }
+  }
+  if (indifference != Indifference::joker) {
+    for (std::size_t b = 0; b < behaviors.size(); ++b)
+      for (std::size_t k = 0; k < p.preferred[b].size(); ++k)
+        p.candidates.push_back({b, k, p.preferred[b][k].box});
+    return p;
+  }
+  // Joker: the values the alternatives give each component.
+  std::vector<std::vector<Interval>> values(d.size());
+  for (const auto& list : p.preferred)
+    for (const Alternative& a : list)
+      for (std::size_t i = 0; i < d.size(); ++i)
+        if (!a.indifferent[i]) values[i].push_back(a.box[i]);
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    auto& v = values[i];
+    std::sort(v.begin(), v.end(), interval_less);
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    if (v.empty()) {
+      const double x = current ? (*current)[i] : midpoint(d[i], whole(d[i]));
+      v.push_back({x, x});
+    }
+  }
+  for (std::size_t b = 0; b < behaviors.size(); ++b)
+    for (std::size_t k = 0; k < p.preferred[b].size(); ++k)
+      expand_jokers(p.preferred[b][k], p.preferred[b][k].indifferent, values, b, k, p.candidates);
+  return p;
+}
+
+std::optional<Point> median_point(const Region& r) {
+  if (r.empty()) return std::nullopt;
+  return median_point(r, r.hull());
+}
+
+std::optional<Point> median_point(const Region& r, const Box& hull) {
+  if (r.empty()) return std::nullopt;
+  Point m = midpoint(r.domain(), hull);
+  if (r.contains(m)) return m;
+  return r.nearest(m);
+}
+
+}  // namespace intervote

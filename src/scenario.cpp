@@ -1,0 +1,258 @@
+#include "intervote/scenario.hpp"
+
+#include <cmath>
+#include <set>
+
+#include "intervote/box_restriction.hpp"
+#include "intervote/error.hpp"
+#include "intervote/json_input.hpp"
+
+namespace intervote {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+using json_in::member;
+using json_in::element;
+
+namespace {
+
+std::shared_ptr<const Domain> read_domain(const json& j, const std::string& field) {
+  json_in::expect_array(j, field);
+  std::vector<Component> comps;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const std::string f = element(field, i);
+    json_in::expect_object(j[i], f, {"name", "min", "max", "circular"});
+    Component c;
+    if (!j[i].contains("name")) throw InputError(member(f, "name"), "is required");
+    if (!j[i].contains("min")) throw InputError(member(f, "min"), "is required");
+    if (!j[i].contains("max")) throw InputError(member(f, "max"), "is required");
+    c.name = json_in::string(j[i]["name"], member(f, "name"));
+    c.min = json_in::number(j[i]["min"], member(f, "min"));
+    c.max = json_in::number(j[i]["max"], member(f, "max"));
+    if (j[i].contains("circular")) c.circular = json_in::boolean(j[i]["circular"], member(f, "circular"));
+    comps.push_back(std::move(c));
+  }
+  return std::make_shared<const Domain>(std::move(comps));
+}
+
+// {"speed": 1, "heading": [20, 40], "other": "any"}: named bounds, "any" left out.
+std::vector<std::pair<std::string, Interval>> read_bounds(const Domain& d, const json& j,
+                                                          const std::string& field,
+                                                          bool allow_any) {
+  if (!j.is_object()) throw InputError(field, "expected an object of component bounds");
+  std::vector<std::pair<std::string, Interval>> out;
+  for (const auto& [key, value] : j.items()) {
+    const std::string f = member(field, key);
+    d.index(key, f);  // unknown component: an error naming it
+    if (allow_any && value.is_string() && value.get<std::string>() == "any") continue;
+    out.emplace_back(key, json_in::bounds(value, f));
+  }
+  return out;
+}
+
+Point read_current(const Domain& d, const json& j, const std::string& field) {
+  if (!j.is_object()) throw InputError(field, "expected an object of component values");
+  Point p(d.size(), 0.0);
+  std::vector<bool> seen(d.size(), false);
+  for (const auto& [key, value] : j.items()) {
+    const std::string f = member(field, key);
+    const std::size_t i = d.index(key, f);
+    p[i] = json_in::number(value, f);
+    seen[i] = true;
+    if (p[i] < d[i].min || p[i] > d[i].max)
+      throw InputError(f, "outside the domain of '" + d[i].name + "'");
+    p[i] = wrap(d[i], p[i]);
+  }
+  for (std::size_t i = 0; i < d.size(); ++i)
+    if (!seen[i]) throw InputError(member(field, d[i].name), "is required");
+  return p;
+}
+
+void read_options(const json& j, Options& o) {
+  if (j.contains("alternatives"))
+    o.alternatives = parse_alternative_form(json_in::string(j["alternatives"], "alternatives"),
+                                            "alternatives");
+  if (j.contains("indifference"))
+    o.indifference =
+        parse_indifference(json_in::string(j["indifference"], "indifference"), "indifference");
+  if (j.contains("before"))
+    o.before = parse_before_vote(json_in::string(j["before"], "before"), "before");
+  if (j.contains("split")) o.split = parse_split(json_in::string(j["split"], "split"), "split");
+  if (j.contains("agenda_cap")) {
+    const std::uint64_t cap = json_in::unsigned_integer(j["agenda_cap"], "agenda_cap");
+    if (cap == 0) throw InputError("agenda_cap", "must be at least 1");
+    o.agenda_cap = static_cast<std::size_t>(cap);
+  }
+  if (j.contains("preference")) {
+    const json& p = j["preference"];
+    json_in::expect_object(p, "preference", {"measure", "combine", "scale"});
+    if (p.contains("measure"))
+      o.preference.measure =
+          parse_measure(json_in::string(p["measure"], "preference.measure"), "preference.measure");
+    if (p.contains("combine"))
+      o.preference.combine =
+          parse_combine(json_in::string(p["combine"], "preference.combine"), "preference.combine");
+    if (p.contains("scale"))
+      o.preference.scale =
+          parse_scale(json_in::string(p["scale"], "preference.scale"), "preference.scale");
+  }
+  if (j.contains("vote")) o.vote = read_vote_options(j["vote"], "vote", o.vote);
+  if (j.contains("select")) {
+    const json& s = j["select"];
+    json_in::expect_object(s, "select", {"method", "sigma", "budget"});
+    if (s.contains("method")) o.select.method = json_in::string(s["method"], "select.method");
+    if (s.contains("sigma")) o.select.sigma = json_in::number(s["sigma"], "select.sigma");
+    if (s.contains("budget")) {
+      const std::uint64_t b = json_in::unsigned_integer(s["budget"], "select.budget");
+      if (b < 1 || b > 1000000000) throw InputError("select.budget", "must be in [1, 1e9]");
+      o.select.budget = static_cast<int>(b);
+    }
+    make_point_selector(o.select, "select");  // an unknown method names its field
+  }
+}
+
+}  // namespace
+
+VoteOptions read_vote_options(const json& v, const std::string& field, VoteOptions o) {
+  json_in::expect_object(v, field, {"rule", "ties", "tiebreak", "seed"});
+  if (v.contains("ties"))
+    o.ties = parse_ties(json_in::string(v["ties"], member(field, "ties")), member(field, "ties"));
+  if (v.contains("rule")) o.rule = json_in::string(v["rule"], member(field, "rule"));
+  make_voting_rule(o.rule, o.ties, member(field, "rule"));  // an unknown rule names its field
+  if (v.contains("tiebreak"))
+    o.tiebreak = parse_tie_break(json_in::string(v["tiebreak"], member(field, "tiebreak")),
+                                 member(field, "tiebreak"));
+  if (v.contains("seed")) o.seed = json_in::unsigned_integer(v["seed"], member(field, "seed"));
+  return o;
+}
+
+ScenarioReader::ScenarioReader() {
+  add_restriction_kind("box", [](const std::shared_ptr<const Domain>& d, const json& spec,
+                                 bool keep, const std::string& field) -> RestrictionPtr {
+    return BoxRestriction::from_bounds(d, read_bounds(*d, spec, field, /*allow_any=*/false),
+                                       keep ? BoxRestriction::Mode::keep
+                                            : BoxRestriction::Mode::forbid,
+                                       field);
+  });
+}
+
+void ScenarioReader::add_restriction_kind(std::string key, RestrictionParser parser) {
+  kinds_[std::move(key)] = std::move(parser);
+}
+
+RestrictionPtr ScenarioReader::read_restriction(const std::shared_ptr<const Domain>& d,
+                                                const json& j, const std::string& field) const {
+  if (!j.is_object() || j.size() != 1 || !(j.contains("keep") || j.contains("forbid")))
+    throw InputError(field, "expected {\"keep\": {...}} or {\"forbid\": {...}}");
+  const bool keep = j.contains("keep");
+  const std::string f = member(field, keep ? "keep" : "forbid");
+  const json& set = j.begin().value();
+  std::string known;
+  for (const auto& [k, parser] : kinds_) known += (known.empty() ? "" : ", ") + k;
+  if (!set.is_object() || set.size() != 1)
+    throw InputError(f, "expected an object with one restriction kind (" + known + ")");
+  const auto it = kinds_.find(set.begin().key());
+  if (it == kinds_.end())
+    throw InputError(member(f, set.begin().key()),
+                     "unknown restriction kind (expected one of: " + known + ")");
+  return it->second(d, set.begin().value(), keep, member(f, it->first));
+}
+
+Scenario ScenarioReader::parse(std::string_view text) const {
+  return read(json_in::parse(text, "scenario"));
+}
+
+Scenario ScenarioReader::read(const json& j) const {
+  json_in::expect_object(j, "", {"domain", "current", "behaviors", "preference", "vote", "select",
+                              "split", "method", "alternatives", "indifference", "before",
+                              "agenda_cap"});
+  Scenario s;
+  if (!j.contains("domain")) throw InputError("domain", "is required");
+  s.domain = read_domain(j["domain"], "domain");
+  const Domain& d = *s.domain;
+  if (j.contains("method")) s.options = preset(json_in::string(j["method"], "method"), "method");
+  read_options(j, s.options);
+  if (j.contains("current")) s.current = read_current(d, j["current"], "current");
+
+  if (!j.contains("behaviors")) throw InputError("behaviors", "is required");
+  const json& bs = j["behaviors"];
+  json_in::expect_array(bs, "behaviors");
+  std::set<std::string, std::less<>> names;
+  for (std::size_t b = 0; b < bs.size(); ++b) {
+    const std::string f = element("behaviors", b);
+    json_in::expect_object(bs[b], f, {"name", "propose", "restrict"});
+    Behavior beh;
+    if (!bs[b].contains("name")) throw InputError(member(f, "name"), "is required");
+    beh.name = json_in::string(bs[b]["name"], member(f, "name"));
+    if (beh.name.empty()) throw InputError(member(f, "name"), "must not be empty");
+    if (!names.insert(beh.name).second)
+      throw InputError(member(f, "name"), "duplicate behavior name '" + beh.name + "'");
+    if (bs[b].contains("propose")) {
+      const json& p = bs[b]["propose"];
+      const std::string pf = member(f, "propose");
+      if (p.is_array()) {  // several proposals (e.g. no-indiff-2's two bounds of an obstacle)
+        for (std::size_t k = 0; k < p.size(); ++k)
+          beh.proposals.push_back(Alternative::from_bounds(
+              d, read_bounds(d, p[k], element(pf, k), true), element(pf, k)));
+      } else {
+        beh.proposals.push_back(
+            Alternative::from_bounds(d, read_bounds(d, p, pf, true), pf));
+      }
+    }
+    if (bs[b].contains("restrict")) {
+      const json& rs = bs[b]["restrict"];
+      const std::string rf = member(f, "restrict");
+      json_in::expect_array(rs, rf);
+      for (std::size_t r = 0; r < rs.size(); ++r)
+        beh.restrictions.push_back(read_restriction(s.domain, rs[r], element(rf, r)));
+    }
+    s.behaviors.push_back(std::move(beh));
+  }
+  return s;
+}
+
+ordered_json json_number(double v) {
+  if (v == 0) return 0;  // also -0
+  if (std::nearbyint(v) == v && std::fabs(v) < 9007199254740992.0)
+    return static_cast<std::int64_t>(v);
+  return v;
+}
+
+ordered_json to_json(const Scenario& s, const Decision& dec) {
+  const Domain& d = *s.domain;
+  ordered_json out;
+  ordered_json agenda = ordered_json::array();
+  for (std::size_t i = 0; i < dec.agenda.size(); ++i) {
+    const AgendaItem& item = dec.agenda[i];
+    ordered_json hull = ordered_json::object();
+    for (std::size_t c = 0; c < d.size(); ++c)
+      hull[d[c].name] = {json_number(item.hull[c].lo),
+                         json_number(hi_on_circle(d[c], item.hull[c]))};
+    agenda.push_back({{"id", i}, {"from", s.behaviors[item.behavior].name}, {"hull", hull}});
+  }
+  out["agenda"] = std::move(agenda);
+  ordered_json ballots = ordered_json::array();
+  for (std::size_t b = 0; b < dec.ballots.size(); ++b)
+    ballots.push_back({{"behavior", s.behaviors[b].name}, {"order", dec.ballots[b].order}});
+  out["ballots"] = std::move(ballots);
+  ordered_json scores = ordered_json::array();
+  for (double v : dec.scores) scores.push_back(json_number(v));
+  out["scores"] = std::move(scores);
+  out["winner"] = dec.winner ? ordered_json(*dec.winner) : ordered_json(nullptr);
+  if (dec.action) {
+    ordered_json action = ordered_json::object();
+    for (std::size_t c = 0; c < d.size(); ++c) action[d[c].name] = json_number((*dec.action)[c]);
+    out["action"] = std::move(action);
+  } else {
+    out["action"] = nullptr;
+  }
+  ordered_json vetoes = ordered_json::array();
+  for (const Veto& v : dec.vetoes)
+    vetoes.push_back({{"behavior", s.behaviors[v.behavior].name},
+                      {"restriction", v.restriction},
+                      {"removed", v.removed}});
+  out["vetoes"] = std::move(vetoes);
+  return out;
+}
+
+}  // namespace intervote

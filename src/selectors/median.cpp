@@ -1,0 +1,10 @@
+#include "intervote/point_selectors.hpp"
+#include "intervote/propose.hpp"
+
+namespace intervote {
+
+std::optional<Point> MedianSelector::select(const SelectionContext& ctx, Rng&) const {
+  return median_point(ctx.region, ctx.hull);
+}
+
+}  // namespace intervote

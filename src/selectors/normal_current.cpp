@@ -1,0 +1,24 @@
+#include "intervote/point_selectors.hpp"
+#include "intervote/random.hpp"
+
+namespace intervote {
+
+std::optional<Point> NormalCurrentSelector::select(const SelectionContext& ctx, Rng& rng) const {
+  if (ctx.region.empty()) return std::nullopt;
+  if (!ctx.current || !ctx.region.contains(*ctx.current))
+    return UniformSelector{}.select(ctx, rng);
+  const Domain& d = ctx.region.domain();
+  const Point& c = *ctx.current;
+  Point p(d.size());
+  for (int attempt = 0; attempt < budget_; ++attempt) {
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      // Components the hull pins to one value need no draw.
+      p[i] = ctx.hull[i].degenerate() ? ctx.hull[i].lo
+                                      : wrap(d[i], c[i] + sigma_ * d[i].width() * rng.normal());
+    }
+    if (ctx.region.contains(p)) return p;
+  }
+  return c;  // the current value lies in the region
+}
+
+}  // namespace intervote
