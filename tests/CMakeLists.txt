@@ -1,1 +1,13 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# One GoogleTest executable per unit: intervote_test(NAME source.cpp ...).
+function(intervote_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE intervote::core GTest::gtest GTest::gtest_main
+                        intervote_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(unit)
+add_subdirectory(cli)

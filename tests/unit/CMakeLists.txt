@@ -1,0 +1,1 @@
+intervote_test(test_smoke smoke_test.cpp)
