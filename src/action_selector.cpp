@@ -66,8 +66,7 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
   Decision out;
 
   // 1. propose
-  Proposals proposed =
-      propose(d, behaviors, options_.alternatives, options_.indifference, current);
+  Proposals proposed = propose(d, behaviors, options_.alternatives, options_.indifference, current);
   const std::size_t cap = options_.agenda_cap;
   if (proposed.candidates.size() > cap)
     throw LimitError("agenda cap of " + std::to_string(cap) + " exceeded: " +
@@ -90,9 +89,9 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
         held += region->size();
       }
       if (held > cap)
-        throw LimitError("agenda cap of " + std::to_string(cap) + " exceeded: " +
-                         std::to_string(held) + " cells after behaviors[" + std::to_string(b) +
-                         "].restrict[" + std::to_string(r) + "]");
+        throw LimitError("agenda cap of " + std::to_string(cap) +
+                         " exceeded: " + std::to_string(held) + " cells after behaviors[" +
+                         std::to_string(b) + "].restrict[" + std::to_string(r) + "]");
       out.vetoes.push_back(veto);
     }
   }
@@ -105,16 +104,22 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
     const Candidate& c = proposed.candidates[j];
     std::vector<RegionPtr> parts;
     switch (options_.split) {
-      case SplitPolicy::pieces: parts = region->pieces(); break;
-      case SplitPolicy::boxes: parts = region->cells(); break;
-      case SplitPolicy::whole: parts = {region}; break;
+      case SplitPolicy::pieces:
+        parts = region->pieces();
+        break;
+      case SplitPolicy::boxes:
+        parts = region->cells();
+        break;
+      case SplitPolicy::whole:
+        parts = {region};
+        break;
       case SplitPolicy::best_piece: {
         parts = region->pieces();
         std::size_t best = 0;
         double best_m = 0;
         for (std::size_t k = 0; k < parts.size(); ++k) {
-          const double m = preference_measure(d, pref, proposed.preferred[c.behavior],
-                                              parts[k]->hull());
+          const double m =
+              preference_measure(d, pref, proposed.preferred[c.behavior], parts[k]->hull());
           if (k == 0 || (m < best_m && !tie(m, best_m))) {
             best = k;
             best_m = m;
@@ -128,7 +133,8 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
       if (options_.before == BeforeVote::median) {
         const Point m = *median_point(*part);
         Box point(d.size());
-        for (std::size_t i = 0; i < d.size(); ++i) point[i] = {m[i], m[i]};
+        for (std::size_t i = 0; i < d.size(); ++i)
+          point[i] = {m[i], m[i]};
         part = std::make_shared<BoxRegion>(domain_, std::move(point));
       }
       out.agenda.push_back({c.behavior, c.proposal, 0, part, part->hull()});
@@ -148,7 +154,8 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
   std::vector<std::vector<std::size_t>> pieces_so_far(behaviors.size());
   for (std::size_t b = 0; b < behaviors.size(); ++b)
     pieces_so_far[b].assign(behaviors[b].proposals.size(), 0);
-  for (AgendaItem& item : out.agenda) item.piece = pieces_so_far[item.behavior][item.proposal]++;
+  for (AgendaItem& item : out.agenda)
+    item.piece = pieces_so_far[item.behavior][item.proposal]++;
 
   // 4. elicit: every behaviour ranks the agenda by its measure
   const std::size_t n = out.agenda.size();
@@ -156,8 +163,7 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
   out.ballots.reserve(behaviors.size());
   for (std::size_t b = 0; b < behaviors.size(); ++b) {
     for (std::size_t i = 0; i < n; ++i)
-      out.measures[b][i] =
-          preference_measure(d, pref, proposed.preferred[b], out.agenda[i].hull);
+      out.measures[b][i] = preference_measure(d, pref, proposed.preferred[b], out.agenda[i].hull);
     out.ballots.push_back(rank_by_measure(out.measures[b]));
   }
 

@@ -21,7 +21,8 @@ Ballot rank_by_measure(const std::vector<double>& measures) {
     }
     b.order.back().push_back(i);
   }
-  for (auto& g : b.order) std::sort(g.begin(), g.end());
+  for (auto& g : b.order)
+    std::sort(g.begin(), g.end());
   return b;
 }
 

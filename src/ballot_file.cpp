@@ -9,9 +9,9 @@
 
 namespace intervote {
 
-using nlohmann::json;
 using json_in::element;
 using json_in::member;
+using nlohmann::json;
 
 BallotFile read_ballot_file(const json& j) {
   json_in::expect_object(j, "", {"alternatives", "ballots", "vote"});
@@ -48,7 +48,8 @@ BallotFile read_ballot_file(const json& j) {
       std::vector<std::size_t> group;
       if (entry.is_array()) {
         if (entry.empty()) throw InputError(gf, "an empty group of tied alternatives");
-        for (std::size_t k = 0; k < entry.size(); ++k) group.push_back(take(entry[k], element(gf, k)));
+        for (std::size_t k = 0; k < entry.size(); ++k)
+          group.push_back(take(entry[k], element(gf, k)));
       } else {
         group.push_back(take(entry, gf));
       }
@@ -70,7 +71,8 @@ nlohmann::ordered_json count_ballot_file(const BallotFile& f) {
   const auto winner = pick_winner(scores, rule->lower_wins(), f.vote.tiebreak, rng);
   nlohmann::ordered_json out;
   nlohmann::ordered_json s = nlohmann::ordered_json::object();
-  for (std::size_t i = 0; i < scores.size(); ++i) s[f.alternatives[i]] = json_number(scores[i]);
+  for (std::size_t i = 0; i < scores.size(); ++i)
+    s[f.alternatives[i]] = json_number(scores[i]);
   out["scores"] = std::move(s);
   out["winner"] = winner ? nlohmann::ordered_json(f.alternatives[*winner]) : nullptr;
   return out;

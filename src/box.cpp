@@ -29,7 +29,8 @@ void check_box(const Domain& d, const Box& b, bool within_domain, const std::str
 Box whole(const Domain& d) {
   Box b;
   b.reserve(d.size());
-  for (const Component& c : d.components()) b.push_back(whole(c));
+  for (const Component& c : d.components())
+    b.push_back(whole(c));
   return b;
 }
 
@@ -47,25 +48,29 @@ bool intersects(const Domain& d, const Box& a, const Box& b) {
 
 double volume(const Box& b) {
   double v = 1;
-  for (const Interval& s : b) v *= s.width();
+  for (const Interval& s : b)
+    v *= s.width();
   return v;
 }
 
 std::size_t dimension(const Box& b) {
   std::size_t n = 0;
-  for (const Interval& s : b) n += s.degenerate() ? 0 : 1;
+  for (const Interval& s : b)
+    n += s.degenerate() ? 0 : 1;
   return n;
 }
 
 Point midpoint(const Domain& d, const Box& b) {
   Point p(d.size());
-  for (std::size_t i = 0; i < d.size(); ++i) p[i] = midpoint(d[i], b[i]);
+  for (std::size_t i = 0; i < d.size(); ++i)
+    p[i] = midpoint(d[i], b[i]);
   return p;
 }
 
 Point nearest(const Domain& d, const Box& b, const Point& x) {
   Point p(d.size());
-  for (std::size_t i = 0; i < d.size(); ++i) p[i] = nearest(d[i], b[i], x[i]);
+  for (std::size_t i = 0; i < d.size(); ++i)
+    p[i] = nearest(d[i], b[i], x[i]);
   return p;
 }
 
@@ -136,7 +141,8 @@ Box hull(const Domain& d, const std::vector<Box>& boxes) {
   parts.reserve(boxes.size());
   for (std::size_t i = 0; i < d.size(); ++i) {
     parts.clear();
-    for (const Box& b : boxes) parts.push_back(b[i]);
+    for (const Box& b : boxes)
+      parts.push_back(b[i]);
     h[i] = hull(d[i], parts);
   }
   return h;

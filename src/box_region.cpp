@@ -15,7 +15,9 @@ BoxRegion::BoxRegion(std::shared_ptr<const Domain> domain, std::vector<Box> boxe
 BoxRegion::BoxRegion(std::shared_ptr<const Domain> domain, Box box)
     : Region(std::move(domain)), boxes_{std::move(box)} {}
 
-Box BoxRegion::hull() const { return intervote::hull(domain(), boxes_); }
+Box BoxRegion::hull() const {
+  return intervote::hull(domain(), boxes_);
+}
 
 bool BoxRegion::contains(const Point& x) const {
   for (const Box& b : boxes_)
@@ -25,7 +27,8 @@ bool BoxRegion::contains(const Point& x) const {
 
 double BoxRegion::measure() const {
   double m = 0;
-  for (const Box& b : boxes_) m += volume(b);
+  for (const Box& b : boxes_)
+    m += volume(b);
   return m;
 }
 
@@ -35,7 +38,8 @@ std::vector<RegionPtr> BoxRegion::pieces() const {
   std::vector<std::size_t> parent(n);
   std::iota(parent.begin(), parent.end(), std::size_t{0});
   auto root = [&](std::size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    while (parent[i] != i)
+      i = parent[i] = parent[parent[i]];
     return i;
   };
   for (std::size_t i = 0; i < n; ++i)
@@ -53,7 +57,8 @@ std::vector<RegionPtr> BoxRegion::pieces() const {
   }
   std::vector<RegionPtr> out;
   out.reserve(groups.size());
-  for (auto& g : groups) out.push_back(std::make_shared<BoxRegion>(domain_ptr(), std::move(g)));
+  for (auto& g : groups)
+    out.push_back(std::make_shared<BoxRegion>(domain_ptr(), std::move(g)));
   std::stable_sort(out.begin(), out.end(), [](const RegionPtr& a, const RegionPtr& b) {
     return canonical_less(a->hull(), b->hull());
   });
@@ -63,19 +68,22 @@ std::vector<RegionPtr> BoxRegion::pieces() const {
 std::vector<RegionPtr> BoxRegion::cells() const {
   std::vector<RegionPtr> out;
   out.reserve(boxes_.size());
-  for (const Box& b : boxes_) out.push_back(std::make_shared<BoxRegion>(domain_ptr(), b));
+  for (const Box& b : boxes_)
+    out.push_back(std::make_shared<BoxRegion>(domain_ptr(), b));
   return out;
 }
 
 RegionPtr BoxRegion::keep(const Box& k) const {
   std::vector<Box> out;
-  for (const Box& b : boxes_) intersect(domain(), b, k, out);
+  for (const Box& b : boxes_)
+    intersect(domain(), b, k, out);
   return std::make_shared<BoxRegion>(domain_ptr(), std::move(out));
 }
 
 RegionPtr BoxRegion::forbid(const Box& r) const {
   std::vector<Box> out;
-  for (const Box& b : boxes_) subtract(domain(), b, r, out);
+  for (const Box& b : boxes_)
+    subtract(domain(), b, r, out);
   return std::make_shared<BoxRegion>(domain_ptr(), std::move(out));
 }
 
@@ -84,7 +92,8 @@ std::optional<Point> BoxRegion::sample(Rng& rng) const {
   // Uniform over the boxes of highest dimension, by their volume in that dimension (the boxes
   // overlap only on boundaries, so the draw is uniform on the union).
   std::size_t top = 0;
-  for (const Box& b : boxes_) top = std::max(top, dimension(b));
+  for (const Box& b : boxes_)
+    top = std::max(top, dimension(b));
   std::vector<double> weight(boxes_.size(), 0.0);
   double total = 0;
   for (std::size_t i = 0; i < boxes_.size(); ++i) {

@@ -37,8 +37,8 @@ bool BoxRestriction::admits(const Point& x) const {
     const Interval& r = box_[i];
     if (r.degenerate()) return true;
     if (c.circular && r.width() >= c.width()) continue;  // the whole circle: interior everywhere
-    const double t = c.circular ? (wrap(c, x[i]) < r.lo ? wrap(c, x[i]) + c.width() : wrap(c, x[i]))
-                                : x[i];
+    const double t =
+        c.circular ? (wrap(c, x[i]) < r.lo ? wrap(c, x[i]) + c.width() : wrap(c, x[i])) : x[i];
     if (!(r.lo < t && t < r.hi)) return true;
   }
   return false;

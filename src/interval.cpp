@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "intervote/error.hpp"
 #include "format.hpp"
+#include "intervote/error.hpp"
 
 namespace intervote {
 
@@ -15,7 +15,9 @@ std::string outside_message(const Component& c) {
 }
 }  // namespace
 
-Interval whole(const Component& c) { return {c.min, c.max}; }
+Interval whole(const Component& c) {
+  return {c.min, c.max};
+}
 
 double wrap(const Component& c, double x) {
   if (!c.circular) return x;
@@ -155,25 +157,29 @@ void difference(const Component& c, const Interval& a, const Interval& v,
   std::vector<Interval> parts{a}, next;
   for (int k = -1; k <= 1; ++k) {
     next.clear();
-    for (const Interval& s : parts) push_linear_difference(s, {v.lo + k * p, v.hi + k * p}, next);
+    for (const Interval& s : parts)
+      push_linear_difference(s, {v.lo + k * p, v.hi + k * p}, next);
     parts.swap(next);
   }
-  for (const Interval& s : parts) outside.push_back(normalized(c, s));
+  for (const Interval& s : parts)
+    outside.push_back(normalized(c, s));
 }
 
 Interval hull(const Component& c, const std::vector<Interval>& parts) {
   if (parts.empty()) return {c.min, c.min};
   if (!c.circular) {
     Interval h = parts.front();
-    for (const Interval& s : parts) h = {std::min(h.lo, s.lo), std::max(h.hi, s.hi)};
+    for (const Interval& s : parts)
+      h = {std::min(h.lo, s.lo), std::max(h.hi, s.hi)};
     return h;
   }
   const double p = c.width();
   std::vector<Interval> arcs(parts);
   for (const Interval& s : arcs)
     if (s.width() >= p) return whole(c);
-  std::sort(arcs.begin(), arcs.end(),
-            [](const Interval& x, const Interval& y) { return x.lo < y.lo || (x.lo == y.lo && x.hi < y.hi); });
+  std::sort(arcs.begin(), arcs.end(), [](const Interval& x, const Interval& y) {
+    return x.lo < y.lo || (x.lo == y.lo && x.hi < y.hi);
+  });
   // Merge overlapping arcs on the unrolled line starting at the first lo.
   std::vector<Interval> merged;
   for (const Interval& s : arcs) {

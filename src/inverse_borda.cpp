@@ -15,15 +15,21 @@ std::vector<double> InverseBorda::scores(const std::vector<Ballot>& ballots,
       const double k = static_cast<double>(group.size());
       double points = 0;
       switch (ties_) {
-        case Ties::average: points = static_cast<double>(position) + (k - 1) / 2; break;
-        case Ties::min: points = static_cast<double>(position); break;
-        case Ties::dense: points = static_cast<double>(rank); break;
+        case Ties::average:
+          points = static_cast<double>(position) + (k - 1) / 2;
+          break;
+        case Ties::min:
+          points = static_cast<double>(position);
+          break;
+        case Ties::dense:
+          points = static_cast<double>(rank);
+          break;
       }
       for (std::size_t a : group) {
         if (a >= alternatives)
-          throw InputError("ballots[" + std::to_string(b) + "]",
-                           "ranks alternative " + std::to_string(a) + " of " +
-                               std::to_string(alternatives));
+          throw InputError(
+              "ballots[" + std::to_string(b) + "]",
+              "ranks alternative " + std::to_string(a) + " of " + std::to_string(alternatives));
         s[a] += points;
       }
       position += group.size();
@@ -31,9 +37,9 @@ std::vector<double> InverseBorda::scores(const std::vector<Ballot>& ballots,
       ++rank;
     }
     if (counted != alternatives)
-      throw InputError("ballots[" + std::to_string(b) + "]",
-                       "ranks " + std::to_string(counted) + " alternatives, not " +
-                           std::to_string(alternatives));
+      throw InputError("ballots[" + std::to_string(b) + "]", "ranks " + std::to_string(counted) +
+                                                                 " alternatives, not " +
+                                                                 std::to_string(alternatives));
   }
   return s;
 }

@@ -7,7 +7,9 @@
 namespace intervote::json_in {
 
 namespace {
-std::string type_name(const nlohmann::json& j) { return j.type_name(); }
+std::string type_name(const nlohmann::json& j) {
+  return j.type_name();
+}
 }  // namespace
 
 std::string member(const std::string& field, std::string_view key) {
@@ -21,14 +23,15 @@ std::string element(const std::string& field, std::size_t i) {
 void expect_object(const nlohmann::json& j, const std::string& field,
                    std::initializer_list<std::string_view> allowed) {
   if (!j.is_object())
-    throw InputError(field.empty() ? "scenario" : field,
-                     "expected an object, got " + type_name(j));
+    throw InputError(field.empty() ? "scenario" : field, "expected an object, got " + type_name(j));
   for (const auto& [key, value] : j.items()) {
     bool known = false;
-    for (std::string_view a : allowed) known = known || key == a;
+    for (std::string_view a : allowed)
+      known = known || key == a;
     if (!known) {
       std::string list;
-      for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      for (std::string_view a : allowed)
+        list += (list.empty() ? "" : ", ") + std::string(a);
       throw InputError(member(field, key), "unknown key (expected one of: " + list + ")");
     }
   }
@@ -49,9 +52,9 @@ std::uint64_t unsigned_integer(const nlohmann::json& j, const std::string& field
   if (j.is_number_unsigned()) return j.get<std::uint64_t>();
   if (j.is_number_integer() && j.get<std::int64_t>() >= 0)
     return static_cast<std::uint64_t>(j.get<std::int64_t>());
-  throw InputError(field, "expected a non-negative integer, got " +
-                              (j.is_number() ? std::string("a negative or fractional number")
-                                             : type_name(j)));
+  throw InputError(
+      field, "expected a non-negative integer, got " +
+                 (j.is_number() ? std::string("a negative or fractional number") : type_name(j)));
 }
 
 std::string string(const nlohmann::json& j, const std::string& field) {
@@ -79,6 +82,8 @@ nlohmann::json parse(std::string_view text, const std::string& field) {
     return nlohmann::json::parse(text.begin(), text.end());
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(field, std::string("malformed JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
+    throw InputError(field, std::string("unreadable JSON: ") + e.what());
   }
 }
 

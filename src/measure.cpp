@@ -71,9 +71,15 @@ double preference_measure(const Domain& d, const PreferenceOptions& o,
       if (a.indifferent[i]) continue;
       const double x = component_measure(d[i], o.measure, o.scale, a.box[i], hull[i]);
       switch (o.combine) {
-        case Combine::sum: acc += x; break;
-        case Combine::max: acc = std::max(acc, x); break;
-        case Combine::euclidean: acc += x * x; break;
+        case Combine::sum:
+          acc += x;
+          break;
+        case Combine::max:
+          acc = std::max(acc, x);
+          break;
+        case Combine::euclidean:
+          acc += x * x;
+          break;
       }
     }
     if (o.combine == Combine::euclidean) acc = std::sqrt(acc);
@@ -91,8 +97,8 @@ Measure parse_measure(std::string_view s, const std::string& field) {
   if (s == "hausdorff") return Measure::hausdorff;
   if (s == "dissemblance") return Measure::dissemblance;
   if (s == "median") return Measure::median;
-  throw InputError(field, "unknown measure '" + std::string(s) +
-                              "' (hausdorff, dissemblance, median)");
+  throw InputError(field,
+                   "unknown measure '" + std::string(s) + "' (hausdorff, dissemblance, median)");
 }
 
 Combine parse_combine(std::string_view s, const std::string& field) {
@@ -110,22 +116,30 @@ Scale parse_scale(std::string_view s, const std::string& field) {
 
 std::string_view to_string(Measure m) {
   switch (m) {
-    case Measure::hausdorff: return "hausdorff";
-    case Measure::dissemblance: return "dissemblance";
-    case Measure::median: return "median";
+    case Measure::hausdorff:
+      return "hausdorff";
+    case Measure::dissemblance:
+      return "dissemblance";
+    case Measure::median:
+      return "median";
   }
   return "?";
 }
 
 std::string_view to_string(Combine c) {
   switch (c) {
-    case Combine::sum: return "sum";
-    case Combine::max: return "max";
-    case Combine::euclidean: return "euclidean";
+    case Combine::sum:
+      return "sum";
+    case Combine::max:
+      return "max";
+    case Combine::euclidean:
+      return "euclidean";
   }
   return "?";
 }
 
-std::string_view to_string(Scale s) { return s == Scale::domain ? "domain" : "pair"; }
+std::string_view to_string(Scale s) {
+  return s == Scale::domain ? "domain" : "pair";
+}
 
 }  // namespace intervote

@@ -5,8 +5,8 @@
 namespace intervote {
 
 std::vector<std::string_view> preset_names() {
-  return {"no-indiff-1", "no-indiff-2", "product", "median-before", "median-after",
-          "one-of-result"};
+  return {"no-indiff-1",   "no-indiff-2",  "product",
+          "median-before", "median-after", "one-of-result"};
 }
 
 Options preset(std::string_view name, const std::string& field) {
@@ -30,7 +30,8 @@ Options preset(std::string_view name, const std::string& field) {
     o.select.method = "normal-current";
   } else {
     std::string known;
-    for (auto n : preset_names()) known += (known.empty() ? "" : ", ") + std::string(n);
+    for (auto n : preset_names())
+      known += (known.empty() ? "" : ", ") + std::string(n);
     throw InputError(field, "unknown method '" + std::string(name) + "' (" + known + ")");
   }
   return o;
@@ -73,10 +74,14 @@ BeforeVote parse_before_vote(std::string_view s, const std::string& field) {
 
 std::string_view to_string(SplitPolicy p) {
   switch (p) {
-    case SplitPolicy::pieces: return "pieces";
-    case SplitPolicy::boxes: return "boxes";
-    case SplitPolicy::whole: return "whole";
-    case SplitPolicy::best_piece: return "best-piece";
+    case SplitPolicy::pieces:
+      return "pieces";
+    case SplitPolicy::boxes:
+      return "boxes";
+    case SplitPolicy::whole:
+      return "whole";
+    case SplitPolicy::best_piece:
+      return "best-piece";
   }
   return "?";
 }
@@ -87,13 +92,18 @@ std::string_view to_string(AlternativeForm f) {
 
 std::string_view to_string(Indifference i) {
   switch (i) {
-    case Indifference::domain: return "domain";
-    case Indifference::current: return "current";
-    case Indifference::joker: return "joker";
+    case Indifference::domain:
+      return "domain";
+    case Indifference::current:
+      return "current";
+    case Indifference::joker:
+      return "joker";
   }
   return "?";
 }
 
-std::string_view to_string(BeforeVote b) { return b == BeforeVote::none ? "none" : "median"; }
+std::string_view to_string(BeforeVote b) {
+  return b == BeforeVote::none ? "none" : "median";
+}
 
 }  // namespace intervote

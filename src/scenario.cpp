@@ -9,10 +9,10 @@
 
 namespace intervote {
 
+using json_in::element;
+using json_in::member;
 using nlohmann::json;
 using nlohmann::ordered_json;
-using json_in::member;
-using json_in::element;
 
 namespace {
 
@@ -29,7 +29,8 @@ std::shared_ptr<const Domain> read_domain(const json& j, const std::string& fiel
     c.name = json_in::string(j[i]["name"], member(f, "name"));
     c.min = json_in::number(j[i]["min"], member(f, "min"));
     c.max = json_in::number(j[i]["max"], member(f, "max"));
-    if (j[i].contains("circular")) c.circular = json_in::boolean(j[i]["circular"], member(f, "circular"));
+    if (j[i].contains("circular"))
+      c.circular = json_in::boolean(j[i]["circular"], member(f, "circular"));
     comps.push_back(std::move(c));
   }
   return std::make_shared<const Domain>(std::move(comps));
@@ -70,8 +71,8 @@ Point read_current(const Domain& d, const json& j, const std::string& field) {
 
 void read_options(const json& j, Options& o) {
   if (j.contains("alternatives"))
-    o.alternatives = parse_alternative_form(json_in::string(j["alternatives"], "alternatives"),
-                                            "alternatives");
+    o.alternatives =
+        parse_alternative_form(json_in::string(j["alternatives"], "alternatives"), "alternatives");
   if (j.contains("indifference"))
     o.indifference =
         parse_indifference(json_in::string(j["indifference"], "indifference"), "indifference");
@@ -127,13 +128,14 @@ VoteOptions read_vote_options(const json& v, const std::string& field, VoteOptio
 }
 
 ScenarioReader::ScenarioReader() {
-  add_restriction_kind("box", [](const std::shared_ptr<const Domain>& d, const json& spec,
-                                 bool keep, const std::string& field) -> RestrictionPtr {
-    return BoxRestriction::from_bounds(d, read_bounds(*d, spec, field, /*allow_any=*/false),
-                                       keep ? BoxRestriction::Mode::keep
-                                            : BoxRestriction::Mode::forbid,
-                                       field);
-  });
+  add_restriction_kind("box",
+                       [](const std::shared_ptr<const Domain>& d, const json& spec, bool keep,
+                          const std::string& field) -> RestrictionPtr {
+                         return BoxRestriction::from_bounds(
+                             d, read_bounds(*d, spec, field, /*allow_any=*/false),
+                             keep ? BoxRestriction::Mode::keep : BoxRestriction::Mode::forbid,
+                             field);
+                       });
 }
 
 void ScenarioReader::add_restriction_kind(std::string key, RestrictionParser parser) {
@@ -148,7 +150,8 @@ RestrictionPtr ScenarioReader::read_restriction(const std::shared_ptr<const Doma
   const std::string f = member(field, keep ? "keep" : "forbid");
   const json& set = j.begin().value();
   std::string known;
-  for (const auto& [k, parser] : kinds_) known += (known.empty() ? "" : ", ") + k;
+  for (const auto& [k, parser] : kinds_)
+    known += (known.empty() ? "" : ", ") + k;
   if (!set.is_object() || set.size() != 1)
     throw InputError(f, "expected an object with one restriction kind (" + known + ")");
   const auto it = kinds_.find(set.begin().key());
@@ -163,9 +166,9 @@ Scenario ScenarioReader::parse(std::string_view text) const {
 }
 
 Scenario ScenarioReader::read(const json& j) const {
-  json_in::expect_object(j, "", {"domain", "current", "behaviors", "preference", "vote", "select",
-                              "split", "method", "alternatives", "indifference", "before",
-                              "agenda_cap"});
+  json_in::expect_object(j, "",
+                         {"domain", "current", "behaviors", "preference", "vote", "select", "split",
+                          "method", "alternatives", "indifference", "before", "agenda_cap"});
   Scenario s;
   if (!j.contains("domain")) throw InputError("domain", "is required");
   s.domain = read_domain(j["domain"], "domain");
@@ -195,8 +198,7 @@ Scenario ScenarioReader::read(const json& j) const {
           beh.proposals.push_back(Alternative::from_bounds(
               d, read_bounds(d, p[k], element(pf, k), true), element(pf, k)));
       } else {
-        beh.proposals.push_back(
-            Alternative::from_bounds(d, read_bounds(d, p, pf, true), pf));
+        beh.proposals.push_back(Alternative::from_bounds(d, read_bounds(d, p, pf, true), pf));
       }
     }
     if (bs[b].contains("restrict")) {
@@ -236,12 +238,14 @@ ordered_json to_json(const Scenario& s, const Decision& dec) {
     ballots.push_back({{"behavior", s.behaviors[b].name}, {"order", dec.ballots[b].order}});
   out["ballots"] = std::move(ballots);
   ordered_json scores = ordered_json::array();
-  for (double v : dec.scores) scores.push_back(json_number(v));
+  for (double v : dec.scores)
+    scores.push_back(json_number(v));
   out["scores"] = std::move(scores);
   out["winner"] = dec.winner ? ordered_json(*dec.winner) : ordered_json(nullptr);
   if (dec.action) {
     ordered_json action = ordered_json::object();
-    for (std::size_t c = 0; c < d.size(); ++c) action[d[c].name] = json_number((*dec.action)[c]);
+    for (std::size_t c = 0; c < d.size(); ++c)
+      action[d[c].name] = json_number((*dec.action)[c]);
     out["action"] = std::move(action);
   } else {
     out["action"] = nullptr;

@@ -25,6 +25,8 @@ TieBreak parse_tie_break(std::string_view s, const std::string& field) {
   throw InputError(field, "unknown tie-break '" + std::string(s) + "' (random, first)");
 }
 
-std::string_view to_string(TieBreak t) { return t == TieBreak::random ? "random" : "first"; }
+std::string_view to_string(TieBreak t) {
+  return t == TieBreak::random ? "random" : "first";
+}
 
 }  // namespace intervote

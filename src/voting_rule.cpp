@@ -20,9 +20,12 @@ Ties parse_ties(std::string_view s, const std::string& field) {
 
 std::string_view to_string(Ties t) {
   switch (t) {
-    case Ties::average: return "average";
-    case Ties::min: return "min";
-    case Ties::dense: return "dense";
+    case Ties::average:
+      return "average";
+    case Ties::min:
+      return "min";
+    case Ties::dense:
+      return "dense";
   }
   return "?";
 }

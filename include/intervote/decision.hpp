@@ -31,13 +31,13 @@ struct Veto {
 // Everything one run of Algorithm 1 produced. An empty agenda is a locked decision:
 // no winner, no action.
 struct Decision {
-  std::vector<AgendaItem> agenda;  // canonical order (DESIGN §3.3)
-  std::vector<Ballot> ballots;     // one per behaviour, in behaviour order
+  std::vector<AgendaItem> agenda;             // canonical order (DESIGN §3.3)
+  std::vector<Ballot> ballots;                // one per behaviour, in behaviour order
   std::vector<std::vector<double>> measures;  // measures[b][i]: behaviour b's measure of item i
-  std::vector<double> scores;      // scores[i] belongs to agenda[i]
+  std::vector<double> scores;                 // scores[i] belongs to agenda[i]
   std::optional<std::size_t> winner;
   std::optional<Point> action;
-  std::vector<Veto> vetoes;        // one per restriction, in application order
+  std::vector<Veto> vetoes;  // one per restriction, in application order
 
   bool locked() const { return !action.has_value(); }
 };

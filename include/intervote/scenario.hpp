@@ -41,8 +41,8 @@ class ScenarioReader {
   Scenario parse(std::string_view text) const;
 
  private:
-  RestrictionPtr read_restriction(const std::shared_ptr<const Domain>& d,
-                                  const nlohmann::json& j, const std::string& field) const;
+  RestrictionPtr read_restriction(const std::shared_ptr<const Domain>& d, const nlohmann::json& j,
+                                  const std::string& field) const;
   std::map<std::string, RestrictionParser, std::less<>> kinds_;
 };
 

@@ -17,7 +17,8 @@ Command add_vote(CLI::App& app) {
       "{\"scores\": {...}, \"winner\": ...}. A nested list in a ballot is a group of ties.");
   sub->add_option("FILE", *file, "ballot JSON file, or - for standard input")->required();
   return {sub, [file] {
-            const BallotFile f = read_ballot_file(json_in::parse(read_input(*file), "ballots file"));
+            const BallotFile f =
+                read_ballot_file(json_in::parse(read_input(*file), "ballots file"));
             std::cout << count_ballot_file(f).dump() << '\n';
             return 0;
           }};

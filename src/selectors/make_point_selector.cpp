@@ -21,7 +21,8 @@ std::unique_ptr<PointSelector> make_point_selector(const SelectOptions& o,
   if (m == "closest-current") return std::make_unique<ClosestCurrentSelector>();
   if (m == "proposer") return std::make_unique<ProposerSelector>();
   std::string known;
-  for (auto n : point_selector_names()) known += (known.empty() ? "" : ", ") + std::string(n);
+  for (auto n : point_selector_names())
+    known += (known.empty() ? "" : ", ") + std::string(n);
   throw InputError(field + ".method", "unknown point selector '" + m + "' (" + known + ")");
 }
 

@@ -5,8 +5,7 @@ namespace intervote {
 
 std::optional<Point> NormalCurrentSelector::select(const SelectionContext& ctx, Rng& rng) const {
   if (ctx.region.empty()) return std::nullopt;
-  if (!ctx.current || !ctx.region.contains(*ctx.current))
-    return UniformSelector{}.select(ctx, rng);
+  if (!ctx.current || !ctx.region.contains(*ctx.current)) return UniformSelector{}.select(ctx, rng);
   const Domain& d = ctx.region.domain();
   const Point& c = *ctx.current;
   Point p(d.size());

@@ -1,0 +1,261 @@
+// The CLI contract through the real binary: exact output keys and values, exit statuses,
+// one-line errors naming the field, nothing on standard output on failure.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct Outcome {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs `intervote ARGS` with `input` on standard input.
+Outcome run(const std::string& args, const std::string& input = "") {
+  const std::string dir = ::testing::TempDir();
+  const std::string in = dir + "cli_in.json", out = dir + "cli_out.txt", err = dir + "cli_err.txt";
+  std::ofstream(in) << input;
+  const std::string cmd =
+      std::string(INTERVOTE_BIN) + " " + args + " <" + in + " >" + out + " 2>" + err;
+  const int raw = std::system(cmd.c_str());
+  Outcome r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+std::string example(const std::string& name) {
+  return std::string(INTERVOTE_EXAMPLES) + "/" + name;
+}
+
+nlohmann::json hull(double s0, double s1, double h0, double h1) {
+  return {{"speed", {s0, s1}}, {"heading", {h0, h1}}};
+}
+
+// A failure: status 2, nothing on standard output, one line on standard error naming `field`.
+void expect_input_error(const Outcome& r, const std::string& field) {
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.out, "");
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+  EXPECT_NE(r.err.find(field), std::string::npos) << "names " << field << ": " << r.err;
+}
+
+const char* kBase = R"({
+  "domain": [{"name": "speed", "min": 0, "max": 3},
+             {"name": "heading", "min": 0, "max": 360, "circular": true}],
+  "behaviors": [{"name": "A", "propose": {"speed": [1, 2]}}])";
+
+std::string with(const std::string& extra) {
+  return std::string(kBase) + extra + "}";
+}
+
+}  // namespace
+
+TEST(CliDecide, IssueExampleToTheLetter) {
+  const Outcome r = run("decide " + example("decide-basic.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  // GoFast: speed [1,3] x any heading, minus heading [40,80] (one arc through the seam),
+  // kept to speed <= 2.5. Goal and Avoid#1 are untouched by the restrictions.
+  const nlohmann::json agenda = {{{"id", 0}, {"from", "GoFast"}, {"hull", hull(1, 2.5, 80, 40)}},
+                                 {{"id", 1}, {"from", "Goal"}, {"hull", hull(1, 1, 20, 40)}},
+                                 {{"id", 2}, {"from", "Avoid#1"}, {"hull", hull(0, 1, 120, 200)}}};
+  EXPECT_EQ(j["agenda"], agenda);
+  // GoFast (speed only, hausdorff/3): 0.5/3, 2/3, 2/3 -> [[0],[1,2]].
+  // Goal: item 1 is its own (0); item 2: 1/3 + 160/180; item 0: 1.5/3 + 170/180.
+  // Avoid#1: item 2 its own; item 1: 1/3 + 160/180; item 0: 1.5/3 + 320/... (farther).
+  const nlohmann::json ballots = {{{"behavior", "GoFast"}, {"order", {{0}, {1, 2}}}},
+                                  {{"behavior", "Goal"}, {"order", {{1}, {2}, {0}}}},
+                                  {{"behavior", "Avoid#1"}, {"order", {{2}, {1}, {0}}}}};
+  EXPECT_EQ(j["ballots"], ballots);
+  // average ties: 0: 1+3+3 = 7; 1: 2.5+1+2 = 5.5; 2: 2.5+2+1 = 5.5; tie-break first -> 1.
+  EXPECT_EQ(j["scores"], nlohmann::json({7, 5.5, 5.5}));
+  EXPECT_EQ(j["winner"], 1);
+  EXPECT_EQ(j["action"], nlohmann::json({{"speed", 1}, {"heading", 30}}));
+  const nlohmann::json vetoes = {{{"behavior", "Avoid#1"}, {"restriction", 0}, {"removed", 0}},
+                                 {{"behavior", "Avoid#1"}, {"restriction", 1}, {"removed", 0}}};
+  EXPECT_EQ(j["vetoes"], vetoes);
+  // Key order of the contract.
+  EXPECT_NE(r.out.find(R"({"agenda":)"), std::string::npos);
+  EXPECT_LT(r.out.find("\"ballots\""), r.out.find("\"scores\""));
+  EXPECT_LT(r.out.find("\"winner\""), r.out.find("\"action\""));
+  EXPECT_LT(r.out.find("\"action\""), r.out.find("\"vetoes\""));
+  // Integral numbers print as integers.
+  EXPECT_NE(r.out.find(R"("scores":[7,5.5,5.5])"), std::string::npos) << r.out;
+}
+
+TEST(CliDecide, ReadsStandardInput) {
+  const Outcome file = run("decide " + example("decide-basic.json"));
+  const Outcome in = run("decide -", slurp(example("decide-basic.json")));
+  ASSERT_EQ(in.status, 0) << in.err;
+  EXPECT_EQ(in.out, file.out);
+}
+
+TEST(CliDecide, ArcThroughTheSeamSplitsInTwo) {
+  const Outcome r = run("decide " + example("circular-seam.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  // [340, 20] minus [355, 5] leaves [5, 20] and [340, 355], in canonical (lo) order.
+  const nlohmann::json agenda = {{{"id", 0}, {"from", "North"}, {"hull", hull(0, 3, 5, 20)}},
+                                 {{"id", 1}, {"from", "North"}, {"hull", hull(0, 3, 340, 355)}},
+                                 {{"id", 2}, {"from", "Avoid"}, {"hull", hull(0, 1, 90, 270)}}};
+  EXPECT_EQ(j["agenda"], agenda);
+  // North: both pieces at geodesic Hausdorff 25/180, Avoid's at 90/180. Avoid: its own first,
+  // then both pieces tied (speed 2/3 + 172.5/180 each: half the gap of a 15-degree arc).
+  EXPECT_EQ(j["ballots"][0]["order"], nlohmann::json({{0, 1}, {2}}));
+  EXPECT_EQ(j["ballots"][1]["order"], nlohmann::json({{2}, {0, 1}}));
+  EXPECT_EQ(j["scores"], nlohmann::json({4, 4, 4}));
+  EXPECT_EQ(j["winner"], 0);
+  EXPECT_EQ(j["action"], nlohmann::json({{"speed", 1.5}, {"heading", 12.5}}));
+}
+
+TEST(CliDecide, LockedDecisionIsNotAnError) {
+  const Outcome r = run("decide " + example("locked.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["agenda"], nlohmann::json::array());
+  EXPECT_TRUE(j["winner"].is_null());
+  EXPECT_TRUE(j["action"].is_null());
+  EXPECT_EQ(j["vetoes"][0]["removed"], 1);
+}
+
+TEST(CliDecide, SameSeedSameBytes) {
+  const Outcome a = run("decide " + example("one-of-result.json"));
+  const Outcome b = run("decide " + example("one-of-result.json"));
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+}
+
+TEST(CliVote, PaperExamples) {
+  Outcome r = run("vote " + example("vote-paper-one-per-behavior.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out),
+            nlohmann::json::parse(R"({"scores": {"A": 6, "B": 5, "C": 7}, "winner": "B"})"));
+  r = run("vote " + example("vote-paper-clones.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out),
+            nlohmann::json::parse(
+                R"({"scores": {"A": 12, "A1": 9, "A2": 6, "B": 7, "C": 11}, "winner": "A2"})"));
+  EXPECT_EQ(r.out, R"({"scores":{"A":12,"A1":9,"A2":6,"B":7,"C":11},"winner":"A2"})"
+                   "\n");
+}
+
+TEST(CliVote, TiedGroups) {
+  // Ballot 1: A=1, B=C=2.5, D=4. Ballot 2: A=D=1.5, C=3, B=4.
+  const Outcome r = run("vote " + example("vote-ties.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out),
+            nlohmann::json::parse(
+                R"({"scores": {"A": 2.5, "B": 6.5, "C": 5.5, "D": 5.5}, "winner": "A"})"));
+  const Outcome m = run("vote -", R"({"alternatives": ["A", "B", "C", "D"],
+    "ballots": [["A", ["B", "C"], "D"]], "vote": {"ties": "min"}})");
+  EXPECT_EQ(nlohmann::json::parse(m.out)["scores"],
+            nlohmann::json::parse(R"({"A": 1, "B": 2, "C": 2, "D": 4})"));
+  const Outcome d = run("vote -", R"({"alternatives": ["A", "B", "C", "D"],
+    "ballots": [["A", ["B", "C"], "D"]], "vote": {"ties": "dense"}})");
+  EXPECT_EQ(nlohmann::json::parse(d.out)["scores"],
+            nlohmann::json::parse(R"({"A": 1, "B": 2, "C": 2, "D": 3})"));
+}
+
+TEST(CliErrors, MalformedInputs) {
+  expect_input_error(run("decide -", "{\"domain\": ["), "scenario");
+  expect_input_error(run("decide -", with(R"(, "split": 3)")), "split");
+  expect_input_error(run("decide -", with(R"(, "split": "halves")")), "split");
+  expect_input_error(run("decide -", with(R"(, "splt": "pieces")")), "splt");
+  expect_input_error(run("decide -", with(R"(, "vote": {"rule": "dictator"})")), "vote.rule");
+  expect_input_error(run("decide -", with(R"(, "vote": {"ties": "coin"})")), "vote.ties");
+  expect_input_error(run("decide -", with(R"(, "select": {"method": "best"})")), "select.method");
+  expect_input_error(run("decide -", with(R"(, "preference": {"measure": "cosine"})")),
+                     "preference.measure");
+  expect_input_error(run("decide -", with(R"(, "current": {"speed": 9, "heading": 0})")),
+                     "current.speed");
+  // A number past the range of a double is refused by the JSON reader, naming the text.
+  expect_input_error(run("decide -", with(R"(, "current": {"speed": 1e999, "heading": 0})")),
+                     "1e999");
+  expect_input_error(run("decide -", with(R"(, "method": "no-such")")), "method");
+  // NaN is not JSON: a parse error.
+  expect_input_error(run("decide -", with(R"(, "current": {"speed": NaN, "heading": 0})")),
+                     "scenario");
+  const std::string domain = R"("domain": [{"name": "speed", "min": 0, "max": 3},
+             {"name": "heading", "min": 0, "max": 360, "circular": true}])";
+  expect_input_error(
+      run("decide -",
+          "{" + domain + R"(, "behaviors": [{"name": "A", "propose": {"speed": [2, 1]}}]})"),
+      "behaviors[0].propose.speed");
+  expect_input_error(
+      run("decide -", "{" + domain + R"(, "behaviors": [{"name": "A", "propose": {"spede": 1}}]})"),
+      "behaviors[0].propose.spede");
+  expect_input_error(
+      run("decide -",
+          "{" + domain + R"(, "behaviors": [{"name": "A", "propose": {"speed": "fast"}}]})"),
+      "behaviors[0].propose.speed");
+  expect_input_error(
+      run("decide -",
+          "{" + domain +
+              R"(, "behaviors": [{"name": "A", "restrict": [{"forbid": {"box": {"heading": [1, 2, 3]}}}]}]})"),
+      "behaviors[0].restrict[0].forbid.box.heading");
+  expect_input_error(
+      run("decide -",
+          "{" + domain +
+              R"(, "behaviors": [{"name": "A", "restrict": [{"forbid": {"blob": {}}}]}]})"),
+      "behaviors[0].restrict[0].forbid.blob");
+  expect_input_error(
+      run("decide -", "{" + domain + R"(, "behaviors": [{"name": "A"}, {"name": "A"}]})"),
+      "behaviors[1].name");
+  expect_input_error(
+      run("decide -", R"({"domain": [{"name": "s", "min": 2, "max": 1}], "behaviors": []})"),
+      "domain[0]");
+  expect_input_error(run("decide -", R"({"domain": [], "behaviors": []})"), "domain");
+  expect_input_error(run("decide /nonexistent/scenario.json"), "/nonexistent/scenario.json");
+  expect_input_error(run("vote -", R"({"alternatives": ["A", "B"], "ballots": [["A"]]})"),
+                     "ballots[0]");
+  expect_input_error(run("vote -", R"({"alternatives": ["A", "B"], "ballots": [["A", "C"]]})"),
+                     "ballots[0][1]");
+  expect_input_error(run("vote -", R"({"alternatives": ["A", "A"], "ballots": []})"),
+                     "alternatives[1]");
+}
+
+TEST(CliErrors, AgendaCapIsALimitNotACrash) {
+  const Outcome r = run("decide -", with(R"(, "split": "boxes", "agenda_cap": 1,
+    "behaviors": [{"name": "A", "propose": {"speed": [0, 3]},
+                   "restrict": [{"forbid": {"box": {"speed": [1, 2]}}}]}])"));
+  // A duplicate "behaviors" key: nlohmann keeps the last one, so this is the split case.
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("agenda cap"), std::string::npos) << r.err;
+}
+
+TEST(CliUsage, HelpVersionAndMissingCommand) {
+  Outcome r = run("--help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("decide"), std::string::npos);
+  EXPECT_NE(r.out.find("vote"), std::string::npos);
+  r = run("decide --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("FILE"), std::string::npos);
+  r = run("--version");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("intervote 0."), std::string::npos);
+  r = run("");
+  EXPECT_EQ(r.status, 2);
+  r = run("decide");
+  EXPECT_EQ(r.status, 2);
+  r = run("frobnicate");
+  EXPECT_EQ(r.status, 2);
+}
