@@ -46,7 +46,9 @@ Proposals propose(const Domain& d, const std::vector<Behavior>& behaviors, Alter
           if (indifference == Indifference::current) {
             if (!current)
               throw InputError("current", "indifference 'current' needs a current value");
-            a.box[i] = {(*current)[i], (*current)[i]};
+            // On a circle the current value is stored like any arc: lo in [min, min + P).
+            const double x = wrap(d[i], (*current)[i]);
+            a.box[i] = {x, x};
             a.indifferent[i] = false;
           }
           continue;
@@ -76,7 +78,7 @@ Proposals propose(const Domain& d, const std::vector<Behavior>& behaviors, Alter
     std::sort(v.begin(), v.end(), interval_less);
     v.erase(std::unique(v.begin(), v.end()), v.end());
     if (v.empty()) {
-      const double x = current ? (*current)[i] : midpoint(d[i], whole(d[i]));
+      const double x = current ? wrap(d[i], (*current)[i]) : midpoint(d[i], whole(d[i]));
       v.push_back({x, x});
     }
   }

@@ -2,6 +2,7 @@
 // one-line errors naming the field, nothing on standard output on failure.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -26,8 +27,11 @@ std::string slurp(const std::string& path) {
 
 // Runs `intervote ARGS` with `input` on standard input.
 Outcome run(const std::string& args, const std::string& input = "") {
-  const std::string dir = ::testing::TempDir();
-  const std::string in = dir + "cli_in.json", out = dir + "cli_out.txt", err = dir + "cli_err.txt";
+  // Unique names: ctest runs tests of this file in parallel processes.
+  static int calls = 0;
+  const std::string dir = ::testing::TempDir() + "intervote_cli_" + std::to_string(getpid()) +
+                          "_" + std::to_string(calls++);
+  const std::string in = dir + "_in.json", out = dir + "_out.txt", err = dir + "_err.txt";
   std::ofstream(in) << input;
   const std::string cmd =
       std::string(INTERVOTE_BIN) + " " + args + " <" + in + " >" + out + " 2>" + err;
@@ -36,6 +40,9 @@ Outcome run(const std::string& args, const std::string& input = "") {
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   r.out = slurp(out);
   r.err = slurp(err);
+  std::remove(in.c_str());
+  std::remove(out.c_str());
+  std::remove(err.c_str());
   return r;
 }
 

@@ -1,0 +1,293 @@
+// Point selectors (DESIGN §3.7): every selector returns a point of the exact winning region;
+// median is repaired into non-convex regions; closest-current keeps an inside current value.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <set>
+
+#include "intervote/box_region.hpp"
+#include "intervote/error.hpp"
+#include "intervote/point_selectors.hpp"
+#include "intervote/random.hpp"
+
+namespace {
+
+using intervote::Alternative;
+using intervote::Box;
+using intervote::BoxRegion;
+using intervote::Domain;
+using intervote::Point;
+using intervote::PreferenceOptions;
+using intervote::Rng;
+using intervote::SelectionContext;
+
+const auto kSquare = std::make_shared<const Domain>(
+    std::vector<intervote::Component>{{"x", 0, 10, false}, {"y", 0, 10, false}});
+const auto kCircle =
+    std::make_shared<const Domain>(std::vector<intervote::Component>{{"heading", 0, 360, true}});
+const auto kMotion = std::make_shared<const Domain>(
+    std::vector<intervote::Component>{{"speed", 0, 3, false}, {"heading", 0, 360, true}});
+
+const std::vector<Box> kRingBoxes{
+    {{0, 4}, {0, 10}}, {{6, 10}, {0, 10}}, {{4, 6}, {0, 4}}, {{4, 6}, {6, 10}}};
+
+// Owns what a SelectionContext refers to.
+struct Fixture {
+  BoxRegion region;
+  Box hull;
+  std::vector<std::vector<Alternative>> proposals;
+  std::optional<Point> current;
+  PreferenceOptions preference;
+
+  Fixture(std::shared_ptr<const Domain> d, std::vector<Box> boxes,
+          std::optional<Point> cur = std::nullopt, std::vector<Alternative> own = {})
+      : region(std::move(d), std::move(boxes)),
+        hull(region.hull()),
+        proposals{std::move(own)},
+        current(std::move(cur)) {}
+
+  std::optional<Point> select(const intervote::PointSelector& s, std::uint64_t seed = 1) const {
+    const SelectionContext ctx{region, hull, 0, proposals, current, preference};
+    Rng rng(seed);
+    return s.select(ctx, rng);
+  }
+};
+
+// ---- median -------------------------------------------------------------------------------------
+
+TEST(MedianSelector, CentreOfABox) {
+  const Fixture f(kSquare, {{{0, 2}, {0, 4}}});
+  EXPECT_EQ(f.select(intervote::MedianSelector{}), (Point{1, 2}));
+}
+
+TEST(MedianSelector, CentreOfAnArcThroughTheSeam) {
+  const Fixture f(kMotion, {{{1, 2}, {350, 370}}});
+  EXPECT_EQ(f.select(intervote::MedianSelector{}), (Point{1.5, 0}));
+}
+
+TEST(MedianSelector, RepairedIntoARing) {
+  const Fixture f(kSquare, kRingBoxes);
+  ASSERT_FALSE(f.region.contains({5, 5}));  // the hull median is in the hole
+  const auto p = f.select(intervote::MedianSelector{});
+  ASSERT_TRUE(p.has_value());
+  EXPECT_TRUE(f.region.contains(*p));
+  // Nearest ring points to (5,5) are 1 away (normalised 0.1): the middles of the hole's sides.
+  EXPECT_NEAR(intervote::normalized_distance(*kSquare, *p, {5, 5}), 0.1, 1e-12);
+}
+
+TEST(MedianSelector, RepairedIntoTwoArcs) {
+  // Heading [0,50] and [130,180]: the hull is [0,180], its median 90 lies in the gap; the
+  // region's nearest points are 50 and 130, both 40 away.
+  const Fixture f(kCircle, {{{0, 50}}, {{130, 180}}});
+  EXPECT_EQ(f.hull, (Box{{0, 180}}));
+  const auto p = f.select(intervote::MedianSelector{});
+  ASSERT_TRUE(p.has_value());
+  EXPECT_TRUE(f.region.contains(*p));
+  EXPECT_DOUBLE_EQ(intervote::distance((*kCircle)[0], (*p)[0], 90), 40);
+}
+
+TEST(MedianSelector, EmptyRegionGivesNothing) {
+  const Fixture f(kSquare, {});
+  EXPECT_FALSE(f.select(intervote::MedianSelector{}).has_value());
+  EXPECT_FALSE(f.select(intervote::UniformSelector{}).has_value());
+  EXPECT_FALSE(f.select(intervote::NormalCurrentSelector(0.1, 10)).has_value());
+}
+
+// ---- uniform ------------------------------------------------------------------------------------
+
+TEST(UniformSelector, StaysInTheRingAndReachesEveryCell) {
+  const Fixture f(kSquare, kRingBoxes);
+  std::vector<int> hits(kRingBoxes.size(), 0);
+  for (std::uint64_t seed = 0; seed < 2000; ++seed) {
+    const auto p = f.select(intervote::UniformSelector{}, seed);
+    ASSERT_TRUE(p.has_value());
+    ASSERT_TRUE(f.region.contains(*p)) << (*p)[0] << ", " << (*p)[1];
+    for (std::size_t i = 0; i < kRingBoxes.size(); ++i)
+      if (intervote::contains(*kSquare, kRingBoxes[i], *p)) ++hits[i];
+  }
+  for (int h : hits)
+    EXPECT_GT(h, 0);
+}
+
+TEST(UniformSelector, WeightsBoxesByArea) {
+  // Areas 3 and 1: about 3/4 of the draws in the first box.
+  const Fixture f(kSquare, {{{0, 3}, {0, 1}}, {{5, 6}, {0, 1}}});
+  const int n = 4000;
+  int first = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto p = f.select(intervote::UniformSelector{}, static_cast<std::uint64_t>(i));
+    ASSERT_TRUE(f.region.contains(*p));
+    if ((*p)[0] <= 3) ++first;
+  }
+  EXPECT_NEAR(static_cast<double>(first) / n, 0.75, 0.03);
+}
+
+TEST(UniformSelector, DegenerateComponentIsPinned) {
+  const Fixture f(kMotion, {{{2, 2}, {350, 370}}});
+  for (std::uint64_t seed = 0; seed < 100; ++seed) {
+    const auto p = f.select(intervote::UniformSelector{}, seed);
+    EXPECT_EQ((*p)[0], 2);
+    EXPECT_TRUE(f.region.contains(*p));
+    const double h = (*p)[1];
+    EXPECT_TRUE((h >= 350 && h < 360) || (h >= 0 && h <= 10)) << h;  // wrapped onto [0,360)
+  }
+}
+
+// ---- normal-current -----------------------------------------------------------------------------
+
+TEST(NormalCurrentSelector, NormalAroundAnInsideCurrentValue) {
+  // sigma = 0.02 * width = 0.2, current (2,2) well inside the cell [0,4] x [0,10].
+  const Fixture f(kSquare, kRingBoxes, Point{2, 2});
+  const intervote::NormalCurrentSelector s(0.02, 1000);
+  const int n = 2000;
+  double sx = 0, sy = 0, sxx = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto p = f.select(s, static_cast<std::uint64_t>(i));
+    ASSERT_TRUE(f.region.contains(*p));
+    sx += (*p)[0];
+    sy += (*p)[1];
+    sxx += ((*p)[0] - 2) * ((*p)[0] - 2);
+  }
+  EXPECT_NEAR(sx / n, 2.0, 0.03);
+  EXPECT_NEAR(sy / n, 2.0, 0.03);
+  EXPECT_NEAR(std::sqrt(sxx / n), 0.2, 0.02);
+}
+
+TEST(NormalCurrentSelector, UniformWhenTheCurrentValueIsOutside) {
+  const Fixture f(kSquare, kRingBoxes, Point{5, 5});  // in the hole
+  const intervote::NormalCurrentSelector s(0.01, 1000);
+  std::set<std::size_t> cells;
+  for (std::uint64_t seed = 0; seed < 400; ++seed) {
+    const auto p = f.select(s, seed);
+    ASSERT_TRUE(f.region.contains(*p));
+    for (std::size_t i = 0; i < kRingBoxes.size(); ++i)
+      if (intervote::contains(*kSquare, kRingBoxes[i], *p)) cells.insert(i);
+  }
+  EXPECT_EQ(cells.size(), 4u);  // not concentrated near (5,5)
+}
+
+TEST(NormalCurrentSelector, WithoutCurrentValueOrWithAPinnedComponent) {
+  const Fixture none(kSquare, kRingBoxes);
+  const intervote::NormalCurrentSelector s(0.1, 1000);
+  for (std::uint64_t seed = 0; seed < 50; ++seed)
+    EXPECT_TRUE(none.region.contains(*none.select(s, seed)));
+  // Speed pinned to 1 by the hull; heading normal around 25 inside [20,40], wrapped.
+  const Fixture pinned(kMotion, {{{1, 1}, {20, 40}}}, Point{1, 25});
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    const auto p = pinned.select(s, seed);
+    EXPECT_EQ((*p)[0], 1);
+    EXPECT_TRUE(pinned.region.contains(*p));
+  }
+}
+
+TEST(NormalCurrentSelector, DrawsAcrossTheSeamAreWrapped) {
+  // Current 355 in [350, 10], sigma 18 degrees: draws past 360 come back as 0..10.
+  const Fixture f(kCircle, {{{350, 370}}}, Point{355});
+  const intervote::NormalCurrentSelector s(0.05, 1000);
+  int past_seam = 0;
+  for (std::uint64_t seed = 0; seed < 300; ++seed) {
+    const double h = (*f.select(s, seed))[0];
+    EXPECT_GE(h, 0);
+    EXPECT_LT(h, 360);
+    EXPECT_TRUE((h >= 350 && h < 360) || h <= 10) << h;
+    past_seam += h <= 10 ? 1 : 0;
+  }
+  EXPECT_GT(past_seam, 30);
+}
+
+TEST(NormalCurrentSelector, ExhaustedBudgetFallsBackInsideTheRegion) {
+  // sigma of 100 widths almost never lands in a thin box; budget 1.
+  const Fixture f(kSquare, {{{1, 1.01}, {1, 1.01}}}, Point{1.005, 1.005});
+  const intervote::NormalCurrentSelector s(100, 1);
+  for (std::uint64_t seed = 0; seed < 50; ++seed)
+    EXPECT_TRUE(f.region.contains(*f.select(s, seed)));
+}
+
+// ---- closest-current ----------------------------------------------------------------------------
+
+TEST(ClosestCurrentSelector, InsideCurrentValueIsKept) {
+  const Fixture f(kSquare, kRingBoxes, Point{1.25, 7.5});
+  EXPECT_EQ(f.select(intervote::ClosestCurrentSelector{}), (Point{1.25, 7.5}));
+  const Fixture edge(kSquare, kRingBoxes, Point{4, 5});  // on the hole's boundary
+  EXPECT_EQ(edge.select(intervote::ClosestCurrentSelector{}), (Point{4, 5}));
+}
+
+TEST(ClosestCurrentSelector, OutsideCurrentValueGoesToTheNearestPoint) {
+  // (5, 4.5) in the hole: (5,4) is 0.5 away, (4,4.5) and (6,4.5) 1 away, (5,6) 1.5 away.
+  const Fixture f(kSquare, kRingBoxes, Point{5, 4.5});
+  EXPECT_EQ(f.select(intervote::ClosestCurrentSelector{}), (Point{5, 4}));
+  const Fixture box(kSquare, {{{0, 2}, {0, 4}}}, Point{3, 5});
+  EXPECT_EQ(box.select(intervote::ClosestCurrentSelector{}), (Point{2, 4}));
+}
+
+TEST(ClosestCurrentSelector, GeodesicOnTheCircle) {
+  const std::vector<Box> arc{{{350, 370}}};  // [350, 10]
+  EXPECT_EQ(Fixture(kCircle, arc, Point{20}).select(intervote::ClosestCurrentSelector{}),
+            (Point{10}));
+  EXPECT_EQ(Fixture(kCircle, arc, Point{340}).select(intervote::ClosestCurrentSelector{}),
+            (Point{350}));
+  EXPECT_EQ(Fixture(kCircle, arc, Point{355}).select(intervote::ClosestCurrentSelector{}),
+            (Point{355}));
+  EXPECT_EQ(Fixture(kCircle, arc, Point{0}).select(intervote::ClosestCurrentSelector{}),
+            (Point{0}));
+}
+
+TEST(ClosestCurrentSelector, WithoutCurrentValueIsTheMedian) {
+  const Fixture f(kSquare, {{{0, 2}, {0, 4}}});
+  EXPECT_EQ(f.select(intervote::ClosestCurrentSelector{}), (Point{1, 2}));
+}
+
+// ---- proposer -----------------------------------------------------------------------------------
+
+TEST(ProposerSelector, NearestTheProposersPreferredPoint) {
+  // The proposer wants x in [8,10] (midpoint 9), any y. With current (2,3): wish (9,3), nearest
+  // point of [0,5] x [0,10] is (5,3). Without current: y from the hull median, 5.
+  const Alternative own = Alternative::from_bounds(*kSquare, {{"x", {8, 10}}});
+  const Fixture with(kSquare, {{{0, 5}, {0, 10}}}, Point{2, 3}, {own});
+  EXPECT_EQ(with.select(intervote::ProposerSelector{}), (Point{5, 3}));
+  const Fixture without(kSquare, {{{0, 5}, {0, 10}}}, std::nullopt, {own});
+  EXPECT_EQ(without.select(intervote::ProposerSelector{}), (Point{5, 5}));
+}
+
+TEST(ProposerSelector, InsideWishIsKept) {
+  const Alternative own = Alternative::from_bounds(*kSquare, {{"x", {1, 2}}, {"y", {7, 9}}});
+  const Fixture f(kSquare, kRingBoxes, std::nullopt, {own});
+  EXPECT_EQ(f.select(intervote::ProposerSelector{}), (Point{1.5, 8}));
+}
+
+TEST(ProposerSelector, NoProposalFallsBackToTheMedian) {
+  const Fixture f(kSquare, {{{0, 2}, {0, 4}}});
+  EXPECT_EQ(f.select(intervote::ProposerSelector{}), (Point{1, 2}));
+}
+
+// ---- factory ------------------------------------------------------------------------------------
+
+TEST(MakePointSelector, NamesAndErrors) {
+  for (auto name : intervote::point_selector_names()) {
+    intervote::SelectOptions o;
+    o.method = std::string(name);
+    const auto s = intervote::make_point_selector(o);
+    EXPECT_EQ(s->name(), name);
+    // Every selector gives a point of the ring.
+    const Fixture f(kSquare, kRingBoxes, Point{5, 5},
+                    {Alternative::from_bounds(*kSquare, {{"x", {4, 6}}, {"y", {4, 6}}})});
+    for (std::uint64_t seed = 0; seed < 20; ++seed) {
+      const auto p = f.select(*s, seed);
+      ASSERT_TRUE(p.has_value()) << name;
+      EXPECT_TRUE(f.region.contains(*p)) << name;
+    }
+  }
+  intervote::SelectOptions bad;
+  bad.method = "oracle";
+  EXPECT_THROW(intervote::make_point_selector(bad), intervote::InputError);
+  bad.method = "normal-current";
+  bad.sigma = 0;
+  EXPECT_THROW(intervote::make_point_selector(bad), intervote::InputError);
+  bad.sigma = 0.1;
+  bad.budget = 0;
+  EXPECT_THROW(intervote::make_point_selector(bad), intervote::InputError);
+}
+
+}  // namespace
