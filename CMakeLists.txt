@@ -15,6 +15,7 @@ option(INTERVOTE_WERROR "Treat warnings as errors" OFF)
 include(GNUInstallDirs)
 
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # headers only: Container (inline boxes)
 
 # Warnings for the project's own targets only.
 add_library(intervote_warnings INTERFACE)

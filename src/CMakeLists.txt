@@ -35,7 +35,7 @@ target_include_directories(intervote_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(intervote_core PUBLIC cxx_std_20)
-target_link_libraries(intervote_core PUBLIC nlohmann_json::nlohmann_json
+target_link_libraries(intervote_core PUBLIC nlohmann_json::nlohmann_json Boost::headers
                       PRIVATE $<BUILD_INTERFACE:intervote_warnings>)
 
 install(TARGETS intervote_core EXPORT intervoteTargets

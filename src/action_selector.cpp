@@ -41,18 +41,20 @@ void check_input(const Domain& d, const std::vector<Behavior>& behaviors,
         throw InputError("current." + d[i].name, "must be a finite value inside the domain");
     }
   }
+  // Field names are built only on failure: this runs on every decision.
+  auto field = [](std::size_t b, const char* part, std::size_t k) {
+    return "behaviors[" + std::to_string(b) + "]." + part + "[" + std::to_string(k) + "]";
+  };
   for (std::size_t b = 0; b < behaviors.size(); ++b) {
-    const std::string field = "behaviors[" + std::to_string(b) + "]";
     for (std::size_t k = 0; k < behaviors[b].proposals.size(); ++k) {
       const Alternative& a = behaviors[b].proposals[k];
-      const std::string f = field + ".propose[" + std::to_string(k) + "]";
-      check_box(d, a.box, /*within_domain=*/true, f);
+      if (!valid_box(d, a.box, /*within_domain=*/true))
+        check_box(d, a.box, /*within_domain=*/true, field(b, "propose", k));  // throws
       if (a.indifferent.size() != d.size())
-        throw InputError(f, "needs one indifference flag per component");
+        throw InputError(field(b, "propose", k), "needs one indifference flag per component");
     }
     for (std::size_t r = 0; r < behaviors[b].restrictions.size(); ++r)
-      if (!behaviors[b].restrictions[r])
-        throw InputError(field + ".restrict[" + std::to_string(r) + "]", "is null");
+      if (!behaviors[b].restrictions[r]) throw InputError(field(b, "restrict", r), "is null");
   }
 }
 
@@ -75,6 +77,9 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
   // 2. restrict: every behaviour's restrictions, in order, on every alternative
   std::vector<RegionPtr> regions;
   regions.reserve(proposed.candidates.size());
+  std::size_t restrictions = 0;
+  for (const Behavior& b : behaviors) restrictions += b.restrictions.size();
+  out.vetoes.reserve(restrictions);
   for (const Candidate& c : proposed.candidates)
     regions.push_back(std::make_shared<BoxRegion>(domain_, c.box));
   for (std::size_t b = 0; b < behaviors.size(); ++b) {
@@ -102,7 +107,7 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
     const RegionPtr& region = regions[j];
     if (region->empty()) continue;
     const Candidate& c = proposed.candidates[j];
-    std::vector<RegionPtr> parts;
+    RegionList parts;
     switch (options_.split) {
       case SplitPolicy::pieces:
         parts = region->pieces();

@@ -6,24 +6,38 @@
 
 namespace intervote {
 
+namespace {
+
+// The reason a box is invalid on component i, or nullptr.
+const char* box_problem(const Component& c, const Interval& v, bool within_domain) {
+  if (!std::isfinite(v.lo) || !std::isfinite(v.hi)) return "bounds must be finite numbers";
+  if (c.circular) {
+    if (v.lo < c.min || v.lo >= c.max || v.hi < c.min || v.hi > c.max)
+      return "an arc is stored with lo in [min, max) and hi in [min, max]";
+  } else if (v.lo > v.hi) {
+    return "lo > hi on a linear component";
+  } else if (within_domain && (v.lo < c.min || v.hi > c.max)) {
+    return "outside the domain";
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+bool valid_box(const Domain& d, const Box& b, bool within_domain) {
+  if (b.size() != d.size()) return false;
+  for (std::size_t i = 0; i < d.size(); ++i)
+    if (box_problem(d[i], b[i], within_domain)) return false;
+  return true;
+}
+
 void check_box(const Domain& d, const Box& b, bool within_domain, const std::string& field) {
   if (b.size() != d.size())
     throw InputError(field, "has " + std::to_string(b.size()) + " components, the domain " +
                                 std::to_string(d.size()));
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    const Component& c = d[i];
-    const Interval& v = b[i];
-    const std::string f = field + "." + c.name;
-    if (!std::isfinite(v.lo) || !std::isfinite(v.hi))
-      throw InputError(f, "bounds must be finite numbers");
-    if (v.lo > v.hi) throw InputError(f, "lo > hi");
-    if (c.circular) {
-      if (v.lo < c.min || v.lo >= c.max || v.width() > c.width())
-        throw InputError(f, "an arc is stored with lo in [min, max) and width at most the period");
-    } else if (within_domain && (v.lo < c.min || v.hi > c.max)) {
-      throw InputError(f, "outside the domain of '" + c.name + "'");
-    }
-  }
+  for (std::size_t i = 0; i < d.size(); ++i)
+    if (const char* problem = box_problem(d[i], b[i], within_domain))
+      throw InputError(field + "." + d[i].name, problem);
 }
 
 Box whole(const Domain& d) {
@@ -46,10 +60,9 @@ bool intersects(const Domain& d, const Box& a, const Box& b) {
   return true;
 }
 
-double volume(const Box& b) {
+double volume(const Domain& d, const Box& b) {
   double v = 1;
-  for (const Interval& s : b)
-    v *= s.width();
+  for (std::size_t i = 0; i < d.size(); ++i) v *= width(d[i], b[i]);
   return v;
 }
 
@@ -88,7 +101,7 @@ namespace {
 // Peels `a` (already narrowed to r's slab on components < i) along component i.
 void peel(const Domain& d, const Box& r, Box& a, std::size_t i, std::vector<Box>& out) {
   if (i == d.size()) return;  // inside r on every component: removed
-  std::vector<Interval> outside, inside;
+  IntervalList outside, inside;
   difference(d[i], a[i], r[i], outside, inside);
   if (inside.empty()) {
     out.push_back(a);  // misses r: all of it stays
@@ -113,7 +126,7 @@ void intersect_from(const Domain& d, const Box& k, Box& a, std::size_t i, std::v
     out.push_back(a);
     return;
   }
-  std::vector<Interval> parts;
+  IntervalList parts;
   intersection(d[i], a[i], k[i], parts);
   const Interval saved = a[i];
   for (const Interval& s : parts) {
@@ -125,7 +138,34 @@ void intersect_from(const Domain& d, const Box& k, Box& a, std::size_t i, std::v
 
 }  // namespace
 
+bool cuts(const Domain& d, const Box& a, const Box& r) {
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    IntervalList meet;
+    intersection(d[i], a[i], r[i], meet);
+    bool thick = false;
+    for (const Interval& s : meet) thick = thick || !s.degenerate() || a[i].degenerate();
+    if (!thick) return false;
+  }
+  return true;
+}
+
+bool inside(const Domain& d, const Box& a, const Box& k) {
+  // a ⊂ k exactly when, on every component, a ∩ k is a itself.
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    IntervalList meet;
+    intersection(d[i], a[i], k[i], meet);
+    if (meet.size() != 1 || !(meet.front() == a[i])) return false;
+  }
+  return true;
+}
+
 void subtract(const Domain& d, const Box& a, const Box& r, std::vector<Box>& out) {
+  // Without this, a restriction that misses a on a later component would still cut a into
+  // slabs along the earlier ones.
+  if (!cuts(d, a, r)) {
+    out.push_back(a);
+    return;
+  }
   Box work = a;
   peel(d, r, work, 0, out);
 }
@@ -136,6 +176,7 @@ void intersect(const Domain& d, const Box& a, const Box& k, std::vector<Box>& ou
 }
 
 Box hull(const Domain& d, const std::vector<Box>& boxes) {
+  if (boxes.size() == 1) return boxes.front();
   Box h(d.size());
   std::vector<Interval> parts;
   parts.reserve(boxes.size());

@@ -28,11 +28,12 @@ bool BoxRegion::contains(const Point& x) const {
 double BoxRegion::measure() const {
   double m = 0;
   for (const Box& b : boxes_)
-    m += volume(b);
+    m += volume(domain(), b);
   return m;
 }
 
-std::vector<RegionPtr> BoxRegion::pieces() const {
+RegionList BoxRegion::pieces() const {
+  if (boxes_.size() == 1) return cells();
   // Closed boxes that share a point belong to one connected piece (union-find).
   const std::size_t n = boxes_.size();
   std::vector<std::size_t> parent(n);
@@ -55,7 +56,7 @@ std::vector<RegionPtr> BoxRegion::pieces() const {
     }
     groups[group_of[r]].push_back(boxes_[i]);
   }
-  std::vector<RegionPtr> out;
+  RegionList out;
   out.reserve(groups.size());
   for (auto& g : groups)
     out.push_back(std::make_shared<BoxRegion>(domain_ptr(), std::move(g)));
@@ -65,8 +66,10 @@ std::vector<RegionPtr> BoxRegion::pieces() const {
   return out;
 }
 
-std::vector<RegionPtr> BoxRegion::cells() const {
-  std::vector<RegionPtr> out;
+RegionList BoxRegion::cells() const {
+  if (boxes_.size() == 1)
+    if (RegionPtr self = shared_self()) return {self};
+  RegionList out;
   out.reserve(boxes_.size());
   for (const Box& b : boxes_)
     out.push_back(std::make_shared<BoxRegion>(domain_ptr(), b));
@@ -74,6 +77,10 @@ std::vector<RegionPtr> BoxRegion::cells() const {
 }
 
 RegionPtr BoxRegion::keep(const Box& k) const {
+  bool all_inside = true;
+  for (const Box& b : boxes_) all_inside = all_inside && inside(domain(), b, k);
+  if (all_inside)
+    if (RegionPtr self = shared_self()) return self;
   std::vector<Box> out;
   for (const Box& b : boxes_)
     intersect(domain(), b, k, out);
@@ -81,6 +88,10 @@ RegionPtr BoxRegion::keep(const Box& k) const {
 }
 
 RegionPtr BoxRegion::forbid(const Box& r) const {
+  bool any_cut = false;
+  for (const Box& b : boxes_) any_cut = any_cut || cuts(domain(), b, r);
+  if (!any_cut)
+    if (RegionPtr self = shared_self()) return self;
   std::vector<Box> out;
   for (const Box& b : boxes_)
     subtract(domain(), b, r, out);
@@ -99,8 +110,8 @@ std::optional<Point> BoxRegion::sample(Rng& rng) const {
   for (std::size_t i = 0; i < boxes_.size(); ++i) {
     if (dimension(boxes_[i]) != top) continue;
     double w = 1;
-    for (const Interval& s : boxes_[i])
-      if (!s.degenerate()) w *= s.width();
+    for (std::size_t c = 0; c < boxes_[i].size(); ++c)
+      if (!boxes_[i][c].degenerate()) w *= width(domain()[c], boxes_[i][c]);
     weight[i] = w;
     total += w;
   }
@@ -114,8 +125,16 @@ std::optional<Point> BoxRegion::sample(Rng& rng) const {
   }
   const Box& b = boxes_[pick];
   Point p(b.size());
-  for (std::size_t i = 0; i < b.size(); ++i)
-    p[i] = wrap(domain()[i], b[i].degenerate() ? b[i].lo : rng.uniform(b[i].lo, b[i].hi));
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    const Component& c = domain()[i];
+    if (b[i].degenerate()) {
+      p[i] = b[i].lo;
+    } else if (c.circular) {
+      p[i] = wrap(c, rng.uniform(b[i].lo, b[i].lo + width(c, b[i])));
+    } else {
+      p[i] = std::min(rng.uniform(b[i].lo, b[i].hi), b[i].hi);  // lo + (hi - lo) u may round up
+    }
+  }
   return p;
 }
 

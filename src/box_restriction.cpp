@@ -36,10 +36,14 @@ bool BoxRestriction::admits(const Point& x) const {
     const Component& c = (*domain_)[i];
     const Interval& r = box_[i];
     if (r.degenerate()) return true;
-    if (c.circular && r.width() >= c.width()) continue;  // the whole circle: interior everywhere
-    const double t =
-        c.circular ? (wrap(c, x[i]) < r.lo ? wrap(c, x[i]) + c.width() : wrap(c, x[i])) : x[i];
-    if (!(r.lo < t && t < r.hi)) return true;
+    if (!c.circular) {
+      if (!(r.lo < x[i] && x[i] < r.hi)) return true;
+      continue;
+    }
+    if (r == whole(c)) continue;  // the whole circle: interior everywhere
+    // Strictly inside the arc: in it and on neither end.
+    const double t = wrap(c, x[i]);
+    if (!contains(c, r, t) || t == r.lo || t == wrap(c, r.hi)) return true;
   }
   return false;
 }

@@ -18,9 +18,10 @@ double directed_hausdorff(const Component& c, const Interval& a, const Interval&
   };
   double s = std::max(to_b(a.lo), to_b(a.hi));
   // The farthest point from b is the middle of b's complementary gap.
-  if (b.width() < p) {
-    const double far = b.hi + (p - b.width()) / 2;
-    if (contains(c, a, far)) s = std::max(s, (p - b.width()) / 2);
+  const double wb = width(c, b);
+  if (wb < p) {
+    const double far = b.hi + (p - wb) / 2;
+    if (contains(c, a, far)) s = std::max(s, (p - wb) / 2);
   }
   return s;
 }
@@ -52,7 +53,8 @@ double component_measure(const Component& c, Measure m, Scale s, const Interval&
     case Measure::dissemblance: {
       const double num = distance(c, v.lo, w.lo) + distance(c, v.hi, w.hi);
       if (s == Scale::domain) return num / l;
-      const double pair = hull(c, {v, w}).width();
+      const Interval both[] = {v, w};
+      const double pair = width(c, hull(c, both));
       return pair > 0 ? num / (2 * pair) : 0.0;
     }
     case Measure::median:

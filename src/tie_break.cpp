@@ -12,11 +12,16 @@ std::optional<std::size_t> pick_winner(const std::vector<double>& scores, bool l
   for (double s : scores)
     if (lower_wins ? s < best : s > best) best = s;
   // Scores are sums of (half-)integers: equal best scores compare exactly.
-  std::vector<std::size_t> tied;
+  std::size_t tied = 0, first = scores.size();
   for (std::size_t i = 0; i < scores.size(); ++i)
-    if (scores[i] == best) tied.push_back(i);
-  if (tb == TieBreak::first || tied.size() == 1) return tied.front();
-  return tied[rng.index(tied.size())];
+    if (scores[i] == best) {
+      if (tied++ == 0) first = i;
+    }
+  if (tb == TieBreak::first || tied == 1) return first;
+  std::size_t k = rng.index(tied);
+  for (std::size_t i = first; i < scores.size(); ++i)
+    if (scores[i] == best && k-- == 0) return i;
+  return first;  // not reached
 }
 
 TieBreak parse_tie_break(std::string_view s, const std::string& field) {

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "intervote/detail/small_vector.hpp"
+
 #include "intervote/domain.hpp"
 #include "intervote/interval.hpp"
 
@@ -10,19 +12,22 @@ namespace intervote {
 
 // A point of the action space, one value per component in domain order.
 using Point = std::vector<double>;
-// A closed box, one interval per component in domain order.
-using Box = std::vector<Interval>;
+// A closed box, one interval per component in domain order. Up to 4 components are stored
+// inline, so the box algebra of the paper's 2-component actions does not touch the heap.
+using Box = boost::container::small_vector<Interval, 4>;
 
 // Checks a box built in C++: one interval per component, finite, lo <= hi, an arc stored as
 // Interval says (lo in [min, min + P), width at most P); with `within_domain` also inside the
 // domain. Throws InputError naming `field`.
 void check_box(const Domain& d, const Box& b, bool within_domain, const std::string& field);
+// The same test without an error: true when check_box would not throw.
+bool valid_box(const Domain& d, const Box& b, bool within_domain);
 // The whole domain as a box.
 Box whole(const Domain& d);
 bool contains(const Domain& d, const Box& b, const Point& x);
 bool intersects(const Domain& d, const Box& a, const Box& b);
 // Product of the widths: 0 for a box that is degenerate on some component.
-double volume(const Box& b);
+double volume(const Domain& d, const Box& b);
 // Number of components on which the box has positive width.
 std::size_t dimension(const Box& b);
 Point midpoint(const Domain& d, const Box& b);
@@ -30,6 +35,12 @@ Point midpoint(const Domain& d, const Box& b);
 Point nearest(const Domain& d, const Box& b, const Point& x);
 // Euclidean distance with each component divided by its width (geodesic on circles).
 double normalized_distance(const Domain& d, const Point& a, const Point& b);
+
+// Whether forbidding r changes a: on every component r meets a, and not only in a point of a
+// wider interval. When it does not, cl(a \ r) is a itself.
+bool cuts(const Domain& d, const Box& a, const Box& r);
+// Whether a lies inside k (keeping k changes nothing).
+bool inside(const Domain& d, const Box& a, const Box& k);
 
 // cl(a \ r), peeled in component order (DESIGN §3.2): the parts of a outside r along component
 // 1, then inside r's slab of component 1 the parts outside r along component 2, and so on.

@@ -21,8 +21,9 @@ class BoxRegion final : public Region {
   bool contains(const Point& x) const override;
   double measure() const override;
   std::size_t size() const override { return boxes_.size(); }
-  std::vector<RegionPtr> pieces() const override;
-  std::vector<RegionPtr> cells() const override;
+  bool is_box() const override { return boxes_.size() == 1; }
+  RegionList pieces() const override;
+  RegionList cells() const override;
   RegionPtr keep(const Box& k) const override;
   RegionPtr forbid(const Box& r) const override;
   std::optional<Point> sample(Rng& rng) const override;

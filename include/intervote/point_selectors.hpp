@@ -19,7 +19,8 @@ class UniformSelector final : public PointSelector {
 };
 
 // The paper's "one of result": normal around the current value when it lies in the region
-// (rejecting draws outside it; after `budget` rejections, the current value itself), uniform
+// (rejecting draws outside it, per component on a single box; after `budget` rejections, the
+// current value itself), uniform
 // otherwise.
 class NormalCurrentSelector final : public PointSelector {
  public:

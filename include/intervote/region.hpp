@@ -6,6 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include "intervote/detail/small_vector.hpp"
+
 #include "intervote/box.hpp"
 #include "intervote/domain.hpp"
 
@@ -15,17 +17,26 @@ class Rng;
 class Region;
 // Regions are immutable once built, so they are shared freely (never across a mutation).
 using RegionPtr = std::shared_ptr<const Region>;
+// Pieces or cells of a region: most regions have one or two, held without a heap allocation.
+using RegionList = boost::container::small_vector<RegionPtr, 2>;
 
 // The exact set an alternative becomes once restrictions are applied: a closed subset of the
 // domain. The core has one kind (a union of boxes, BoxRegion); the solvers add polygon and
 // nonlinear kinds. The pipeline only talks to this interface.
-class Region {
+class Region : public std::enable_shared_from_this<Region> {
  public:
   explicit Region(std::shared_ptr<const Domain> domain) : domain_(std::move(domain)) {}
   virtual ~Region() = default;
 
   const Domain& domain() const { return *domain_; }
   const std::shared_ptr<const Domain>& domain_ptr() const { return domain_; }
+
+ protected:
+  // This region as a shared pointer when it is owned by one (a restriction that changes nothing
+  // returns its input), else nullptr.
+  RegionPtr shared_self() const { return weak_from_this().lock(); }
+
+ public:
 
   // "box", "polygon", "nonlinear": what represents the set (printed in decisions).
   virtual std::string_view kind() const = 0;
@@ -35,13 +46,16 @@ class Region {
   virtual bool contains(const Point& x) const = 0;
   // n-dimensional volume (0 for a set of lower dimension).
   virtual double measure() const = 0;
+  // Whether the set is exactly its hull (one box): then it is a product of intervals, and a
+  // selector may draw each component on its own.
+  virtual bool is_box() const = 0;
   // Size of the representation (boxes, polygons, cells): what the agenda cap counts.
   virtual std::size_t size() const = 0;
 
   // The connected pieces, in canonical order (DESIGN §3.3).
-  virtual std::vector<RegionPtr> pieces() const = 0;
+  virtual RegionList pieces() const = 0;
   // The finest natural parts (the boxes of a union of boxes), in canonical order.
-  virtual std::vector<RegionPtr> cells() const = 0;
+  virtual RegionList cells() const = 0;
 
   // Region ∩ k and cl(region \ r) for a box: every kind supports the box algebra.
   virtual RegionPtr keep(const Box& k) const = 0;

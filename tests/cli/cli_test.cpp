@@ -132,6 +132,17 @@ TEST(CliDecide, ArcThroughTheSeamSplitsInTwo) {
   EXPECT_EQ(j["action"], nlohmann::json({{"speed", 1.5}, {"heading", 12.5}}));
 }
 
+TEST(CliDecide, ArcBoundsPrintExactlyAsGiven) {
+  // Bounds are selected, never shifted by the period: no 10.699999999999989.
+  const Outcome r = run("decide -", R"({
+    "domain": [{"name": "h", "min": 0, "max": 360, "circular": true}],
+    "behaviors": [{"name": "A", "propose": {"h": [350.3, 10.7]}},
+                  {"name": "B", "restrict": [{"forbid": {"box": {"h": [0.1, 5.55]}}}]}]})");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find(R"("hull":{"h":[5.55,10.7]})"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(R"("hull":{"h":[350.3,0.1]})"), std::string::npos) << r.out;
+}
+
 TEST(CliDecide, LockedDecisionIsNotAnError) {
   const Outcome r = run("decide " + example("locked.json"));
   ASSERT_EQ(r.status, 0) << r.err;
