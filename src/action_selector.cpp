@@ -78,7 +78,8 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
   std::vector<RegionPtr> regions;
   regions.reserve(proposed.candidates.size());
   std::size_t restrictions = 0;
-  for (const Behavior& b : behaviors) restrictions += b.restrictions.size();
+  for (const Behavior& b : behaviors)
+    restrictions += b.restrictions.size();
   out.vetoes.reserve(restrictions);
   for (const Candidate& c : proposed.candidates)
     regions.push_back(std::make_shared<BoxRegion>(domain_, c.box));

@@ -22,6 +22,13 @@ const char* box_problem(const Component& c, const Interval& v, bool within_domai
   return nullptr;
 }
 
+// An arc that ends at the seam written with hi = max, as the interval operations write it:
+// [350, 0] and [350, 360] are the same set.
+Interval seam_as_max(const Component& c, Interval v) {
+  if (c.circular && v.hi == c.min && v.lo != c.min) v.hi = c.max;
+  return v;
+}
+
 }  // namespace
 
 bool valid_box(const Domain& d, const Box& b, bool within_domain) {
@@ -62,7 +69,8 @@ bool intersects(const Domain& d, const Box& a, const Box& b) {
 
 double volume(const Domain& d, const Box& b) {
   double v = 1;
-  for (std::size_t i = 0; i < d.size(); ++i) v *= width(d[i], b[i]);
+  for (std::size_t i = 0; i < d.size(); ++i)
+    v *= width(d[i], b[i]);
   return v;
 }
 
@@ -143,7 +151,8 @@ bool cuts(const Domain& d, const Box& a, const Box& r) {
     IntervalList meet;
     intersection(d[i], a[i], r[i], meet);
     bool thick = false;
-    for (const Interval& s : meet) thick = thick || !s.degenerate() || a[i].degenerate();
+    for (const Interval& s : meet)
+      thick = thick || !s.degenerate() || a[i].degenerate();
     if (!thick) return false;
   }
   return true;
@@ -154,7 +163,8 @@ bool inside(const Domain& d, const Box& a, const Box& k) {
   for (std::size_t i = 0; i < d.size(); ++i) {
     IntervalList meet;
     intersection(d[i], a[i], k[i], meet);
-    if (meet.size() != 1 || !(meet.front() == a[i])) return false;
+    if (meet.size() != 1 || !(seam_as_max(d[i], meet.front()) == seam_as_max(d[i], a[i])))
+      return false;
   }
   return true;
 }

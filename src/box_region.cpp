@@ -78,7 +78,8 @@ RegionList BoxRegion::cells() const {
 
 RegionPtr BoxRegion::keep(const Box& k) const {
   bool all_inside = true;
-  for (const Box& b : boxes_) all_inside = all_inside && inside(domain(), b, k);
+  for (const Box& b : boxes_)
+    all_inside = all_inside && inside(domain(), b, k);
   if (all_inside)
     if (RegionPtr self = shared_self()) return self;
   std::vector<Box> out;
@@ -89,7 +90,8 @@ RegionPtr BoxRegion::keep(const Box& k) const {
 
 RegionPtr BoxRegion::forbid(const Box& r) const {
   bool any_cut = false;
-  for (const Box& b : boxes_) any_cut = any_cut || cuts(domain(), b, r);
+  for (const Box& b : boxes_)
+    any_cut = any_cut || cuts(domain(), b, r);
   if (!any_cut)
     if (RegionPtr self = shared_self()) return self;
   std::vector<Box> out;

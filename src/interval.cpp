@@ -45,14 +45,22 @@ Interval stored(const Component& c, const Bound& lo, const Bound& hi) {
   return {l, hi.x == c.min ? c.max : hi.x};
 }
 
-const Bound& lower_max(const Bound& a, const Bound& b) { return a.u >= b.u ? a : b; }
-const Bound& upper_min(const Bound& a, const Bound& b) { return a.u <= b.u ? a : b; }
+const Bound& lower_max(const Bound& a, const Bound& b) {
+  return a.u >= b.u ? a : b;
+}
+const Bound& upper_min(const Bound& a, const Bound& b) {
+  return a.u <= b.u ? a : b;
+}
 
-bool is_whole(const Component& c, const Interval& v) { return v.lo == c.min && v.hi == c.max; }
+bool is_whole(const Component& c, const Interval& v) {
+  return v.lo == c.min && v.hi == c.max;
+}
 
 }  // namespace
 
-Interval whole(const Component& c) { return {c.min, c.max}; }
+Interval whole(const Component& c) {
+  return {c.min, c.max};
+}
 
 double width(const Component& c, const Interval& v) {
   if (!c.circular || v.lo <= v.hi) return v.hi - v.lo;
@@ -178,7 +186,8 @@ void difference(const Component& c, const Interval& a, const Interval& v, Interv
     }
     parts = next;
   }
-  for (const Span& s : parts) outside.push_back(stored(c, s.lo, s.hi));
+  for (const Span& s : parts)
+    outside.push_back(stored(c, s.lo, s.hi));
 }
 
 Interval hull(const Component& c, std::span<const Interval> parts) {
@@ -186,7 +195,8 @@ Interval hull(const Component& c, std::span<const Interval> parts) {
   if (parts.size() == 1) return parts.front();
   if (!c.circular) {
     Interval h = parts.front();
-    for (const Interval& s : parts) h = {std::min(h.lo, s.lo), std::max(h.hi, s.hi)};
+    for (const Interval& s : parts)
+      h = {std::min(h.lo, s.lo), std::max(h.hi, s.hi)};
     return h;
   }
   const double p = c.width();

@@ -6,7 +6,9 @@
 namespace intervote {
 
 namespace {
-std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+std::uint64_t rotl(std::uint64_t x, int k) {
+  return (x << k) | (x >> (64 - k));
+}
 }  // namespace
 
 Rng::Rng(std::uint64_t seed) {
@@ -36,7 +38,8 @@ std::size_t Rng::index(std::size_t n) {
   const std::uint64_t range = static_cast<std::uint64_t>(n);
   const std::uint64_t limit = UINT64_MAX - UINT64_MAX % range;
   std::uint64_t x;
-  do x = next();
+  do
+    x = next();
   while (x >= limit);
   return static_cast<std::size_t>(x % range);
 }
@@ -47,7 +50,8 @@ double Rng::normal() {
     return spare_;
   }
   double u = uniform();
-  while (u == 0.0) u = uniform();
+  while (u == 0.0)
+    u = uniform();
   const double r = std::sqrt(-2.0 * std::log(u)), t = 2.0 * std::numbers::pi * uniform();
   spare_ = r * std::sin(t);
   has_spare_ = true;

@@ -228,8 +228,7 @@ ordered_json to_json(const Scenario& s, const Decision& dec) {
     const AgendaItem& item = dec.agenda[i];
     ordered_json hull = ordered_json::object();
     for (std::size_t c = 0; c < d.size(); ++c)
-      hull[d[c].name] = {json_number(item.hull[c].lo),
-                         json_number(item.hull[c].hi)};
+      hull[d[c].name] = {json_number(item.hull[c].lo), json_number(item.hull[c].hi)};
     agenda.push_back({{"id", i}, {"from", s.behaviors[item.behavior].name}, {"hull", hull}});
   }
   out["agenda"] = std::move(agenda);

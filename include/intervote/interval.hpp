@@ -54,8 +54,8 @@ using IntervalList = boost::container::static_vector<Interval, 3>;
 // cl(a \ v) and a ∩ v on one component (the paper's Table 1, and its circular version).
 // `outside` gets the closure of a \ v (0, 1 or 2 intervals), `inside` gets a ∩ v (0, 1 or 2
 // on a circle). A degenerate v strictly inside a non-degenerate a removes nothing (closure).
-void difference(const Component& c, const Interval& a, const Interval& v,
-                IntervalList& outside, IntervalList& inside);
+void difference(const Component& c, const Interval& a, const Interval& v, IntervalList& outside,
+                IntervalList& inside);
 // a ∩ v, appended to `out` (up to 2 intervals on a circle).
 void intersection(const Component& c, const Interval& a, const Interval& v, IntervalList& out);
 // The smallest interval containing all of `parts` (on a circle: the complement of the largest

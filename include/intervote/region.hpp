@@ -37,7 +37,6 @@ class Region : public std::enable_shared_from_this<Region> {
   RegionPtr shared_self() const { return weak_from_this().lock(); }
 
  public:
-
   // "box", "polygon", "nonlinear": what represents the set (printed in decisions).
   virtual std::string_view kind() const = 0;
   virtual bool empty() const = 0;

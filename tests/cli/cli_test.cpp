@@ -29,8 +29,8 @@ std::string slurp(const std::string& path) {
 Outcome run(const std::string& args, const std::string& input = "") {
   // Unique names: ctest runs tests of this file in parallel processes.
   static int calls = 0;
-  const std::string dir = ::testing::TempDir() + "intervote_cli_" + std::to_string(getpid()) +
-                          "_" + std::to_string(calls++);
+  const std::string dir = ::testing::TempDir() + "intervote_cli_" + std::to_string(getpid()) + "_" +
+                          std::to_string(calls++);
   const std::string in = dir + "_in.json", out = dir + "_out.txt", err = dir + "_err.txt";
   std::ofstream(in) << input;
   const std::string cmd =

@@ -79,8 +79,9 @@ TEST(ActionSelector, ScenarioByHand) {
   // at 40 (closure keeps it). Avoid [0,1] x [120,200] is untouched.
   ASSERT_EQ(d.agenda.size(), 3u);
   EXPECT_EQ(d.agenda[0].behavior, 0u);
-  EXPECT_EQ(d.agenda[0].hull, (Box{{1, 2.5}, {80, 400}}));
-  EXPECT_EQ(intervote::hi_on_circle((*kMotion)[1], d.agenda[0].hull[1]), 40);
+  EXPECT_EQ(d.agenda[0].hull, (Box{{1, 2.5}, {80, 40}}));
+  EXPECT_EQ(d.agenda[0].hull[1].hi, 40);  // stored as printed
+  EXPECT_DOUBLE_EQ(d.agenda[0].region->measure(), 1.5 * 320);
   EXPECT_EQ(d.agenda[1].behavior, 1u);
   EXPECT_EQ(d.agenda[1].hull, (Box{{1, 1}, {20, 40}}));
   EXPECT_EQ(d.agenda[2].behavior, 2u);

@@ -86,8 +86,8 @@ TEST(Table1Region, KeepIsTheIntersection) {
 TEST(Table1Region, WholeCircleMinusAnArc) {
   auto r = BoxRestriction::from_bounds(kCircle, {{"heading", {40, 80}}}, Mode::forbid);
   RegionPtr out = r->apply(std::make_shared<BoxRegion>(kCircle, Box{{0, 360}}));
-  EXPECT_EQ(boxes_of(out), (Boxes{{{80, 400}}}));
-  EXPECT_EQ(out->pieces().size(), 1u);  // one arc through the seam, not two
+  EXPECT_EQ(boxes_of(out), (Boxes{{{80, 40}}}));  // [80, 40]: stored as printed
+  EXPECT_EQ(out->pieces().size(), 1u);            // one arc through the seam, not two
   EXPECT_DOUBLE_EQ(out->measure(), 320.0);
   EXPECT_TRUE(out->contains({0}));
   EXPECT_TRUE(out->contains({40}));
@@ -97,8 +97,8 @@ TEST(Table1Region, WholeCircleMinusAnArc) {
 TEST(Table1Region, ArcRestrictionWrittenThroughTheSeam) {
   // [350, 10] written by the user; the arc [300, 60] loses its middle.
   auto r = BoxRestriction::from_bounds(kCircle, {{"heading", {350, 10}}}, Mode::forbid);
-  EXPECT_EQ(r->box(), (Box{{350, 370}}));
-  RegionPtr out = r->apply(std::make_shared<BoxRegion>(kCircle, Box{{300, 420}}));
+  EXPECT_EQ(r->box(), (Box{{350, 10}}));
+  RegionPtr out = r->apply(std::make_shared<BoxRegion>(kCircle, Box{{300, 60}}));
   EXPECT_EQ(boxes_of(out), (Boxes{{{10, 60}}, {{300, 350}}}));
   const auto pieces = out->pieces();
   ASSERT_EQ(pieces.size(), 2u);
@@ -149,7 +149,7 @@ TEST(Peel, ThreeDimensions) {
   EXPECT_EQ(out, expected);
   double v = 0;
   for (const Box& b : out)
-    v += intervote::volume(b);
+    v += intervote::volume(*kCube, b);
   EXPECT_DOUBLE_EQ(v, 1000.0 - 2 * 2 * 2);
 }
 
@@ -200,7 +200,7 @@ TEST(Peel, ForbiddenSegmentInsideASquareRemovesNothing) {
   intervote::subtract(*kSquare, {{0, 10}, {0, 10}}, {{4, 6}, {5, 5}}, out);
   double v = 0;
   for (const Box& b : out)
-    v += intervote::volume(b);
+    v += intervote::volume(*kSquare, b);
   EXPECT_DOUBLE_EQ(v, 100.0);
   EXPECT_TRUE(BoxRegion(kSquare, out).contains({5, 5}));
 }
@@ -222,22 +222,154 @@ TEST(Peel, CircularComponent) {
 TEST(Peel, HeadingStripForbiddenAtAllSpeeds) {
   auto r = BoxRestriction::from_bounds(kMotion, {{"heading", {40, 80}}}, Mode::forbid);
   RegionPtr out = r->apply(std::make_shared<BoxRegion>(kMotion, Box{{1, 3}, {0, 360}}));
-  EXPECT_EQ(boxes_of(out), (Boxes{{{1, 3}, {80, 400}}}));
-  EXPECT_EQ(out->hull()[1], (Interval{80, 400}));
+  EXPECT_EQ(boxes_of(out), (Boxes{{{1, 3}, {80, 40}}}));
+  EXPECT_EQ(out->hull()[1], (Interval{80, 40}));
+  EXPECT_DOUBLE_EQ(out->measure(), 2 * 320.0);
+}
+
+TEST(Peel, ForbidMissingTheBoxOnItsSecondComponentLeavesExactlyTheOneBox) {
+  // R meets A along x ([4,6] inside [0,10]) but not along y ([5,8] is above [0,3]): A \ R = A.
+  // Peeling along x first would cut A into three slabs; A comes back as the one box it was.
+  Boxes out;
+  intervote::subtract(*kSquare, {{0, 10}, {0, 3}}, {{4, 6}, {5, 8}}, out);
+  EXPECT_EQ(out, (Boxes{{{0, 10}, {0, 3}}}));
+  // The same on a circle: heading [20, 340] misses [350, 10].
+  out.clear();
+  intervote::subtract(*kMotion, {{0, 3}, {350, 10}}, {{1, 2}, {20, 340}}, out);
+  EXPECT_EQ(out, (Boxes{{{0, 3}, {350, 10}}}));
+  // ... and [10, 20] only touches it at 10.
+  out.clear();
+  intervote::subtract(*kMotion, {{0, 3}, {350, 10}}, {{1, 2}, {10, 20}}, out);
+  EXPECT_EQ(out, (Boxes{{{0, 3}, {350, 10}}}));
+  // Through a region: exactly one box, the region itself.
+  auto r = BoxRestriction::from_bounds(kSquare, {{"x", {4, 6}}, {"y", {5, 8}}}, Mode::forbid);
+  const RegionPtr region = std::make_shared<BoxRegion>(kSquare, Box{{0, 10}, {0, 3}});
+  const RegionPtr after = r->apply(region);
+  EXPECT_EQ(boxes_of(after), (Boxes{{{0, 10}, {0, 3}}}));
+  EXPECT_EQ(after.get(), region.get());
+}
+
+// ---- cuts and inside ----------------------------------------------------------------------------
+
+TEST(Cuts, LinearCases) {
+  using intervote::cuts;
+  const Box a{{0, 10}, {0, 10}};
+  EXPECT_TRUE(cuts(*kSquare, a, {{4, 6}, {4, 6}}));                    // a hole in the middle
+  EXPECT_TRUE(cuts(*kSquare, a, {{-5, 15}, {-5, 15}}));                // covers a
+  EXPECT_TRUE(cuts(*kSquare, a, {{8, 12}, {0, 10}}));                  // covers an end
+  EXPECT_FALSE(cuts(*kSquare, {{0, 3}, {0, 3}}, {{4, 6}, {0, 10}}));   // misses along x
+  EXPECT_FALSE(cuts(*kSquare, {{0, 10}, {0, 3}}, {{4, 6}, {5, 8}}));   // misses along y
+  EXPECT_FALSE(cuts(*kSquare, {{0, 4}, {0, 10}}, {{4, 6}, {0, 10}}));  // touches a face
+  EXPECT_FALSE(cuts(*kSquare, a, {{4, 6}, {5, 5}}));  // a segment inside a square: closure
+  // A discrete component hit by R is removed there: R does change a.
+  EXPECT_TRUE(cuts(*kSquare, {{3, 3}, {0, 10}}, {{3, 5}, {4, 6}}));
+  EXPECT_FALSE(cuts(*kSquare, {{3, 3}, {0, 10}}, {{3.5, 5}, {4, 6}}));
+}
+
+TEST(Cuts, ArcsAcrossTheSeam) {
+  using intervote::cuts;
+  const Box a{{0, 3}, {350, 10}};
+  EXPECT_TRUE(cuts(*kMotion, a, {{0, 3}, {0, 5}}));       // after the seam
+  EXPECT_TRUE(cuts(*kMotion, a, {{0, 3}, {340, 355}}));   // before it
+  EXPECT_TRUE(cuts(*kMotion, a, {{0, 3}, {355, 5}}));     // both through it
+  EXPECT_TRUE(cuts(*kMotion, a, {{1, 2}, {0, 360}}));     // every heading
+  EXPECT_FALSE(cuts(*kMotion, a, {{0, 3}, {20, 340}}));   // misses
+  EXPECT_FALSE(cuts(*kMotion, a, {{0, 3}, {10, 20}}));    // touches at 10
+  EXPECT_FALSE(cuts(*kMotion, a, {{0, 3}, {340, 350}}));  // touches at 350
+  EXPECT_FALSE(cuts(*kMotion, a, {{0, 3}, {10, 350}}));   // the complement: touches both ends
+  EXPECT_FALSE(cuts(*kMotion, a, {{0, 3}, {0, 0}}));      // a point inside the arc: closure
+  // [300, 60] and [30, 330] meet twice.
+  EXPECT_TRUE(cuts(*kMotion, {{0, 3}, {300, 60}}, {{0, 3}, {30, 330}}));
+  // The whole circle is cut by any arc of positive width, not by a point.
+  EXPECT_TRUE(cuts(*kMotion, {{0, 3}, {0, 360}}, {{0, 3}, {40, 80}}));
+  EXPECT_FALSE(cuts(*kMotion, {{0, 3}, {0, 360}}, {{0, 3}, {40, 40}}));
+  // A heading strip at speeds the box does not have.
+  EXPECT_FALSE(cuts(*kMotion, a, {{3, 3}, {0, 5}}));
+}
+
+TEST(Inside, LinearCases) {
+  using intervote::inside;
+  const Box a{{1, 2}, {1, 2}};
+  EXPECT_TRUE(inside(*kSquare, a, {{0, 5}, {0, 5}}));
+  EXPECT_TRUE(inside(*kSquare, a, a));
+  EXPECT_TRUE(inside(*kSquare, a, {{1, 2}, {-5, 50}}));  // sharing faces, reaching past the domain
+  EXPECT_FALSE(inside(*kSquare, a, {{0, 1.5}, {0, 5}}));
+  EXPECT_FALSE(inside(*kSquare, a, {{0, 5}, {3, 5}}));
+  EXPECT_TRUE(inside(*kSquare, {{3, 3}, {1, 2}}, {{3, 5}, {0, 5}}));  // a point on k's face
+}
+
+TEST(Inside, ArcsAcrossTheSeam) {
+  using intervote::inside;
+  const Box a{{0, 3}, {350, 10}};
+  EXPECT_TRUE(inside(*kMotion, a, {{0, 3}, {340, 20}}));
+  EXPECT_TRUE(inside(*kMotion, a, {{0, 3}, {350, 10}}));
+  EXPECT_TRUE(inside(*kMotion, a, {{0, 3}, {0, 360}}));
+  EXPECT_TRUE(inside(*kMotion, a, {{0, 3}, {300, 200}}));   // the long way round
+  EXPECT_FALSE(inside(*kMotion, a, {{0, 3}, {0, 20}}));     // misses 350..360
+  EXPECT_FALSE(inside(*kMotion, a, {{0, 3}, {340, 360}}));  // misses 0..10
+  EXPECT_FALSE(inside(*kMotion, a, {{0, 3}, {10, 350}}));   // the complement
+  EXPECT_FALSE(inside(*kMotion, a, {{1, 3}, {340, 20}}));   // speed sticks out
+  EXPECT_FALSE(inside(*kMotion, {{0, 3}, {0, 360}}, {{0, 3}, {10, 0}}));
+  EXPECT_TRUE(inside(*kMotion, {{0, 3}, {0, 360}}, {{0, 3}, {0, 360}}));
+  EXPECT_TRUE(inside(*kMotion, {{0, 3}, {355, 355}}, {{0, 3}, {350, 10}}));
+  // An arc that ends at the seam, written with hi = max or hi = min: the same set.
+  EXPECT_TRUE(inside(*kMotion, {{0, 3}, {350, 360}}, {{0, 3}, {300, 0}}));
+  EXPECT_TRUE(inside(*kMotion, {{0, 3}, {350, 0}}, {{0, 3}, {300, 360}}));
+  EXPECT_TRUE(inside(*kMotion, {{0, 3}, {350, 0}}, {{0, 3}, {350, 0}}));
+}
+
+TEST(SameRegion, KeepAndForbidThatChangeNothingReturnTheRegionItself) {
+  const RegionPtr region = std::make_shared<BoxRegion>(kMotion, Box{{1, 2}, {350, 10}});
+  auto apply = [&](std::vector<std::pair<std::string, Interval>> bounds, Mode mode) {
+    return BoxRestriction::from_bounds(kMotion, bounds, mode)->apply(region);
+  };
+  EXPECT_EQ(apply({{"heading", {340, 20}}}, Mode::keep).get(), region.get());
+  EXPECT_EQ(apply({{"speed", {0, 2}}}, Mode::keep).get(), region.get());
+  EXPECT_EQ(apply({{"heading", {20, 340}}}, Mode::forbid).get(), region.get());
+  EXPECT_EQ(apply({{"speed", {2, 3}}, {"heading", {0, 5}}}, Mode::forbid).get(), region.get());
+  // When something changes, a new region.
+  const RegionPtr kept = apply({{"heading", {0, 20}}}, Mode::keep);
+  EXPECT_NE(kept.get(), region.get());
+  EXPECT_EQ(boxes_of(kept), (Boxes{{{1, 2}, {0, 10}}}));
+  const RegionPtr cut = apply({{"heading", {0, 5}}}, Mode::forbid);
+  EXPECT_NE(cut.get(), region.get());
+  EXPECT_EQ(boxes_of(cut), (Boxes{{{1, 2}, {5, 10}}, {{1, 2}, {350, 360}}}));
+  // An arc ending at the seam written with hi = min is inside [300, 360] all the same.
+  const RegionPtr seam = std::make_shared<BoxRegion>(kMotion, Box{{1, 2}, {350, 0}});
+  EXPECT_EQ(BoxRestriction(kMotion, Box{{0, 3}, {300, 360}}, Mode::keep).apply(seam).get(),
+            seam.get());
+}
+
+TEST(SameRegion, ForbidLeavesTheBoxesItMissesAsTheyWere) {
+  // The ring minus a strip that crosses only its left column: the other three cells untouched.
+  const RegionPtr ring = std::make_shared<BoxRegion>(
+      kSquare, Boxes{{{0, 4}, {0, 10}}, {{6, 10}, {0, 10}}, {{4, 6}, {0, 4}}, {{4, 6}, {6, 10}}});
+  auto r = BoxRestriction::from_bounds(kSquare, {{"x", {1, 2}}, {"y", {-1, 11}}}, Mode::forbid);
+  const RegionPtr out = r->apply(ring);
+  EXPECT_NE(out.get(), ring.get());
+  EXPECT_EQ(boxes_of(out), (Boxes{{{0, 1}, {0, 10}},
+                                  {{2, 4}, {0, 10}},
+                                  {{4, 6}, {0, 4}},
+                                  {{4, 6}, {6, 10}},
+                                  {{6, 10}, {0, 10}}}));
+  // A box inside the hole cuts none of them: the ring itself.
+  auto hole =
+      BoxRestriction::from_bounds(kSquare, {{"x", {4.5, 5.5}}, {"y", {4.5, 5.5}}}, Mode::forbid);
+  EXPECT_EQ(hole->apply(ring).get(), ring.get());
 }
 
 // ---- keep, intersection, pieces on arcs ---------------------------------------------------------
 
 TEST(Keep, ArcsMeetingTwiceGiveTwoPieces) {
   auto k = BoxRestriction::from_bounds(kMotion, {{"heading", {30, 330}}}, Mode::keep);
-  RegionPtr out = k->apply(std::make_shared<BoxRegion>(kMotion, Box{{0, 3}, {300, 420}}));
+  RegionPtr out = k->apply(std::make_shared<BoxRegion>(kMotion, Box{{0, 3}, {300, 60}}));
   EXPECT_EQ(boxes_of(out), (Boxes{{{0, 3}, {30, 60}}, {{0, 3}, {300, 330}}}));
   const auto pieces = out->pieces();
   ASSERT_EQ(pieces.size(), 2u);
   EXPECT_EQ(pieces[0]->hull(), (Box{{0, 3}, {30, 60}}));
   EXPECT_EQ(pieces[1]->hull(), (Box{{0, 3}, {300, 330}}));
   // The two pieces' hull is the shorter arc covering both: [300, 60].
-  EXPECT_EQ(out->hull(), (Box{{0, 3}, {300, 420}}));
+  EXPECT_EQ(out->hull(), (Box{{0, 3}, {300, 60}}));
 }
 
 TEST(Keep, ReachingPastTheDomain) {
@@ -249,7 +381,7 @@ TEST(Keep, ReachingPastTheDomain) {
 TEST(Pieces, BoxesMeetingAtTheSeamAreOnePiece) {
   BoxRegion r(kCircle, Boxes{{{350, 360}}, {{0, 10}}});
   ASSERT_EQ(r.pieces().size(), 1u);
-  EXPECT_EQ(r.hull(), (Box{{350, 370}}));
+  EXPECT_EQ(r.hull(), (Box{{350, 10}}));
   EXPECT_EQ(r.cells().size(), 2u);
 }
 
@@ -309,16 +441,24 @@ TEST(BoxRestriction, BadInputThrows) {
                InputError);
   EXPECT_THROW(BoxRestriction(kSquare, Box{{3, 1}, {0, 10}}, Mode::keep), InputError);
   EXPECT_THROW(BoxRestriction(kSquare, Box{{0, 1}}, Mode::keep), InputError);
-  EXPECT_THROW(BoxRestriction(kCircle, Box{{360, 370}}, Mode::keep), InputError);  // lo = max
-  EXPECT_THROW(BoxRestriction(kCircle, Box{{10, 380}}, Mode::keep), InputError);   // > period
+  EXPECT_THROW(BoxRestriction(kCircle, Box{{360, 10}}, Mode::keep), InputError);  // lo = max
+  EXPECT_THROW(BoxRestriction(kCircle, Box{{10, 380}}, Mode::keep), InputError);  // hi > max
+  EXPECT_THROW(BoxRestriction(kCircle, Box{{350, 370}}, Mode::keep),
+               InputError);  // the old unrolled form
+  EXPECT_THROW(BoxRestriction(kCircle, Box{{-10, 10}}, Mode::keep), InputError);  // lo < min
+  EXPECT_NO_THROW(BoxRestriction(kCircle, Box{{350, 10}}, Mode::keep));  // through the seam
 }
 
 TEST(BoxHelpers, VolumeDimensionMidpointNearest) {
-  EXPECT_DOUBLE_EQ(intervote::volume({{0, 2}, {1, 4}}), 6.0);
-  EXPECT_DOUBLE_EQ(intervote::volume({{0, 2}, {1, 1}}), 0.0);
+  EXPECT_DOUBLE_EQ(intervote::volume(*kSquare, {{0, 2}, {1, 4}}), 6.0);
+  EXPECT_DOUBLE_EQ(intervote::volume(*kSquare, {{0, 2}, {1, 1}}), 0.0);
+  // Along the arc: [1,2] x [350,10] is 1 x 20; [0,3] x the whole circle is 3 x 360.
+  EXPECT_DOUBLE_EQ(intervote::volume(*kMotion, {{1, 2}, {350, 10}}), 20.0);
+  EXPECT_DOUBLE_EQ(intervote::volume(*kMotion, {{0, 3}, {0, 360}}), 1080.0);
+  EXPECT_DOUBLE_EQ(intervote::volume(*kMotion, {{0, 3}, {300, 0}}), 180.0);
   EXPECT_EQ(intervote::dimension({{0, 2}, {1, 1}}), 1u);
-  EXPECT_EQ(intervote::midpoint(*kMotion, {{1, 2}, {350, 370}}), (Point{1.5, 0}));
-  EXPECT_EQ(intervote::nearest(*kMotion, {{1, 2}, {350, 370}}, {3, 20}), (Point{2, 10}));
+  EXPECT_EQ(intervote::midpoint(*kMotion, {{1, 2}, {350, 10}}), (Point{1.5, 0}));
+  EXPECT_EQ(intervote::nearest(*kMotion, {{1, 2}, {350, 10}}, {3, 20}), (Point{2, 10}));
   // sqrt((1/3)^2 + (90/360)^2) = sqrt(1/9 + 1/16) = 5/12
   EXPECT_NEAR(intervote::normalized_distance(*kMotion, {0, 350}, {1, 80}), 5.0 / 12.0, 1e-15);
 }
@@ -331,10 +471,34 @@ TEST(BoxHelpers, CanonicalLess) {
 }
 
 TEST(BoxHelpers, CheckBox) {
-  EXPECT_NO_THROW(intervote::check_box(*kMotion, {{0, 3}, {350, 370}}, true, "f"));
+  // On a circle: lo in [min, max), hi in [min, max]; lo > hi is an arc through the seam.
+  EXPECT_NO_THROW(intervote::check_box(*kMotion, {{0, 3}, {350, 10}}, true, "f"));
+  EXPECT_NO_THROW(intervote::check_box(*kMotion, {{0, 3}, {300, 0}}, true, "f"));
+  EXPECT_NO_THROW(intervote::check_box(*kMotion, {{0, 3}, {300, 360}}, true, "f"));
+  EXPECT_NO_THROW(intervote::check_box(*kMotion, {{0, 3}, {0, 360}}, true, "f"));
+  EXPECT_NO_THROW(intervote::check_box(*kMotion, {{0, 3}, {0, 0}}, true, "f"));
+  EXPECT_THROW(intervote::check_box(*kMotion, {{0, 3}, {350, 370}}, true, "f"), InputError);
+  EXPECT_THROW(intervote::check_box(*kMotion, {{0, 3}, {350, 370}}, false, "f"), InputError);
+  EXPECT_THROW(intervote::check_box(*kMotion, {{0, 3}, {360, 10}}, false, "f"), InputError);
+  EXPECT_THROW(intervote::check_box(*kMotion, {{0, 3}, {-10, 10}}, false, "f"), InputError);
+  EXPECT_THROW(intervote::check_box(*kMotion, {{0, 3}, {10, -1}}, false, "f"), InputError);
+  EXPECT_THROW(intervote::check_box(*kMotion, {{0, 3}, {std::nan(""), 10}}, false, "f"),
+               InputError);
+  // On a line: inside the domain when asked, and lo > hi is an error either way.
   EXPECT_THROW(intervote::check_box(*kMotion, {{0, 4}, {0, 10}}, true, "f"), InputError);
   EXPECT_NO_THROW(intervote::check_box(*kMotion, {{-1, 4}, {0, 10}}, false, "f"));
   EXPECT_THROW(intervote::check_box(*kMotion, {{2, 1}, {0, 10}}, false, "f"), InputError);
+  EXPECT_THROW(intervote::check_box(*kMotion, {{2, 1}, {0, 10}}, true, "f"), InputError);
+  EXPECT_THROW(intervote::check_box(*kMotion, {{0, 3}}, false, "f"), InputError);  // size
+}
+
+TEST(BoxHelpers, CheckBoxNamesTheComponent) {
+  try {
+    intervote::check_box(*kMotion, {{0, 3}, {350, 370}}, true, "behaviors[1].propose[0]");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "behaviors[1].propose[0].heading");
+  }
 }
 
 }  // namespace

@@ -43,7 +43,7 @@ TEST(Alternative, AnyAndFromBounds) {
   EXPECT_EQ(any.box, (intervote::Box{{0, 3}, {0, 360}}));
   EXPECT_EQ(any.indifferent, (std::vector<bool>{true, true}));
   const auto a = intervote::Alternative::from_bounds(d, {{"heading", {350, 10}}});
-  EXPECT_EQ(a.box, (intervote::Box{{0, 3}, {350, 370}}));
+  EXPECT_EQ(a.box, (intervote::Box{{0, 3}, {350, 10}}));
   EXPECT_EQ(a.indifferent, (std::vector<bool>{true, false}));
   EXPECT_THROW(intervote::Alternative::from_bounds(d, {{"heading", {1, 2}}, {"heading", {3, 4}}}),
                InputError);

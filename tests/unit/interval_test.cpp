@@ -28,17 +28,16 @@ struct Split {
 };
 
 Split diff(const Component& c, Interval a, Interval v) {
-  Split s;
-  intervote::difference(c, a, v, s.outside, s.inside);
-  s.outside = sorted(s.outside);
-  s.inside = sorted(s.inside);
-  return s;
+  intervote::IntervalList outside, inside;
+  intervote::difference(c, a, v, outside, inside);
+  return {sorted(Intervals(outside.begin(), outside.end())),
+          sorted(Intervals(inside.begin(), inside.end()))};
 }
 
 Intervals meet(const Component& c, Interval a, Interval v) {
-  Intervals out;
+  intervote::IntervalList out;
   intervote::intersection(c, a, v, out);
-  return sorted(out);
+  return sorted(Intervals(out.begin(), out.end()));
 }
 
 // ---- Table 1, a = [2, 8] on a linear component ---------------------------------------------
@@ -135,26 +134,62 @@ TEST(MakeInterval, ErrorNamesTheField) {
 TEST(MakeInterval, ArcThroughTheSeam) {
   const Interval v = intervote::make_interval(kHeading, 350, 10, true, "f");
   EXPECT_EQ(v.lo, 350);
-  EXPECT_EQ(v.hi, 370);  // stored unrolled
-  EXPECT_EQ(v.width(), 20);
-  EXPECT_EQ(intervote::hi_on_circle(kHeading, v), 10);
+  EXPECT_EQ(v.hi, 10);  // stored as written: lo > hi passes through the seam
+  EXPECT_EQ(intervote::width(kHeading, v), 20);
+}
+
+TEST(MakeInterval, BoundsAreStoredExactly) {
+  // Nothing is shifted by the period, so the user's doubles come back bit for bit ...
+  const Interval v = intervote::make_interval(kHeading, 350.3, 10.7, true, "f");
+  EXPECT_EQ(v.lo, 350.3);
+  EXPECT_EQ(v.hi, 10.7);
+  // ... also on a circle that does not start at 0 (-180 + fmod(10.7 + 180, 360) is not 10.7).
+  const Component signed_heading{"h", -180, 180, true};
+  EXPECT_EQ(intervote::make_interval(signed_heading, 10.7, -169.3, true, "f"),
+            (Interval{10.7, -169.3}));
+  EXPECT_EQ(intervote::make_interval(signed_heading, -179.9, 179.9, true, "f"),
+            (Interval{-179.9, 179.9}));
+}
+
+TEST(MakeInterval, OperationsKeepTheExactBounds) {
+  const Interval v = intervote::make_interval(kHeading, 350.3, 10.7, true, "f");
+  // [350.3, 10.7] minus [0, 5]: [350.3, 360] and [5, 10.7], the same doubles.
+  const Split s = diff(kHeading, v, {0, 5});
+  EXPECT_EQ(s.outside, (Intervals{{5, 10.7}, {350.3, 360}}));
+  EXPECT_EQ(s.inside, (Intervals{{0, 5}}));
+  // The whole circle minus it is [10.7, 350.3].
+  EXPECT_EQ(diff(kHeading, {0, 360}, v).outside, (Intervals{{10.7, 350.3}}));
+  // Meeting [355.1, 20]: [355.1, 10.7]; meeting the whole circle: v itself.
+  EXPECT_EQ(meet(kHeading, v, {355.1, 20}), (Intervals{{355.1, 10.7}}));
+  EXPECT_EQ(meet(kHeading, v, {0, 360}), (Intervals{{350.3, 10.7}}));
+  // Hull with [20.2, 30.4]: the gap 30.4..350.3 is the largest, so [350.3, 30.4].
+  EXPECT_EQ(intervote::hull(kHeading, {v, {20.2, 30.4}}), (Interval{350.3, 30.4}));
+  // On a circle starting at -180: [170.3, -169.3] minus [-175.1, -170.2] keeps -169.3 and 170.3.
+  const Component signed_heading{"h", -180, 180, true};
+  const Interval w = intervote::make_interval(signed_heading, 170.3, -169.3, true, "f");
+  EXPECT_EQ(diff(signed_heading, w, {-175.1, -170.2}).outside,
+            (Intervals{{-170.2, -169.3}, {170.3, -175.1}}));
 }
 
 TEST(MakeInterval, CircularCases) {
   using intervote::make_interval;
   EXPECT_EQ(make_interval(kHeading, 10, 20, true, "f"), (Interval{10, 20}));
-  EXPECT_EQ(intervote::hi_on_circle(kHeading, {10, 20}), 20);
-  // The whole circle, and its printing.
+  EXPECT_EQ(make_interval(kHeading, 10, 20, true, "f").hi, 20);  // printed as stored
+  // The whole circle, and its printing: [min, max].
   EXPECT_EQ(make_interval(kHeading, 0, 360, true, "f"), (Interval{0, 360}));
-  EXPECT_EQ(intervote::hi_on_circle(kHeading, {0, 360}), 360);
-  EXPECT_EQ(make_interval(kHeading, 10, 370, false, "f").width(), 360);
-  // [10, 0] goes the long way round: 350 degrees.
+  EXPECT_EQ(make_interval(kHeading, 0, 360, true, "f").hi, 360);
+  EXPECT_EQ(intervote::width(kHeading, {0, 360}), 360);
+  // [10, 370] spans a period: the whole circle, stored as [0, 360].
+  EXPECT_EQ(make_interval(kHeading, 10, 370, false, "f"), (Interval{0, 360}));
+  EXPECT_EQ(intervote::width(kHeading, make_interval(kHeading, 10, 370, false, "f")), 360);
+  // [10, 0] goes the long way round: 350 degrees, written with hi = max rather than min.
   EXPECT_EQ(make_interval(kHeading, 10, 0, true, "f"), (Interval{10, 360}));
+  EXPECT_EQ(intervote::width(kHeading, make_interval(kHeading, 10, 0, true, "f")), 350);
   // 360 is the same point as 0.
   EXPECT_EQ(make_interval(kHeading, 360, 10, true, "f"), (Interval{0, 10}));
   EXPECT_EQ(make_interval(kHeading, 5, 5, true, "f"), (Interval{5, 5}));
   // Restrictions may be written past the domain; they wrap onto the circle.
-  EXPECT_EQ(make_interval(kHeading, -10, 10, false, "f"), (Interval{350, 370}));
+  EXPECT_EQ(make_interval(kHeading, -10, 10, false, "f"), (Interval{350, 10}));
   EXPECT_EQ(make_interval(kHeading, 370, 380, false, "f"), (Interval{10, 20}));
   // Proposals may not.
   EXPECT_THROW(make_interval(kHeading, -10, 10, true, "f"), InputError);
@@ -179,33 +214,54 @@ TEST(Circle, GeodesicDistance) {
   EXPECT_EQ(intervote::distance(kHeading, 0, 180), 180);
   EXPECT_EQ(intervote::distance(kHeading, 0, 360), 0);
   EXPECT_EQ(intervote::distance(kHeading, 90, 300), 150);
-  EXPECT_EQ(intervote::distance(kHeading, 370, 350), 20);  // an unrolled upper bound
+  EXPECT_EQ(intervote::distance(kHeading, 370, 350), 20);  // a value past the domain
   EXPECT_EQ(intervote::distance(kX, 2, 8), 6);
 }
 
+TEST(Circle, Width) {
+  EXPECT_EQ(intervote::width(kHeading, {350, 10}), 20);  // through the seam
+  EXPECT_EQ(intervote::width(kHeading, {10, 350}), 340);
+  EXPECT_EQ(intervote::width(kHeading, {0, 360}), 360);  // the whole circle
+  EXPECT_EQ(intervote::width(kHeading, {5, 5}), 0);      // a point
+  EXPECT_EQ(intervote::width(kHeading, {300, 360}), 60);
+  EXPECT_EQ(intervote::width(kHeading, {300, 0}), 60);  // the same arc, ending at min
+  EXPECT_EQ(intervote::width(kX, {2, 8}), 6);
+  EXPECT_EQ(intervote::width(kX, {3, 3}), 0);
+  const Component signed_heading{"h", -180, 180, true};
+  EXPECT_EQ(intervote::width(signed_heading, {170, -170}), 20);
+  EXPECT_EQ(intervote::width(signed_heading, {-180, 180}), 360);
+}
+
 TEST(Circle, ContainsModuloThePeriod) {
-  const Interval arc{350, 370};  // [350, 10]
+  const Interval arc{350, 10};
   for (double x : {350.0, 355.0, 359.5, 0.0, 360.0, 5.0, 10.0})
     EXPECT_TRUE(intervote::contains(kHeading, arc, x)) << x;
   for (double x : {349.0, 10.5, 180.0, 90.0})
     EXPECT_FALSE(intervote::contains(kHeading, arc, x)) << x;
   for (double x : {0.0, 90.0, 359.9})
     EXPECT_TRUE(intervote::contains(kHeading, {0, 360}, x)) << x;
+  // An arc ending at the seam contains the seam whichever way its end is written.
+  for (const Interval& v : {Interval{300, 360}, Interval{300, 0}}) {
+    for (double x : {300.0, 330.0, 360.0, 0.0})
+      EXPECT_TRUE(intervote::contains(kHeading, v, x)) << v.hi << " " << x;
+    for (double x : {299.0, 0.5, 180.0})
+      EXPECT_FALSE(intervote::contains(kHeading, v, x)) << v.hi << " " << x;
+  }
   EXPECT_TRUE(intervote::contains(kX, {2, 8}, 2));
   EXPECT_TRUE(intervote::contains(kX, {2, 8}, 8));
   EXPECT_FALSE(intervote::contains(kX, {2, 8}, 1.99));
 }
 
 TEST(Circle, MidpointAlongTheArc) {
-  EXPECT_EQ(intervote::midpoint(kHeading, {350, 370}), 0);  // [350, 10]
-  EXPECT_EQ(intervote::midpoint(kHeading, {300, 400}), 350);
+  EXPECT_EQ(intervote::midpoint(kHeading, {350, 10}), 0);
+  EXPECT_EQ(intervote::midpoint(kHeading, {300, 40}), 350);
   EXPECT_EQ(intervote::midpoint(kHeading, {10, 20}), 15);
   EXPECT_EQ(intervote::midpoint(kHeading, {0, 360}), 180);  // min + P/2
   EXPECT_EQ(intervote::midpoint(kX, {2, 8}), 5);
 }
 
 TEST(Circle, NearestPointOfAnArc) {
-  const Interval arc{350, 370};
+  const Interval arc{350, 10};
   EXPECT_EQ(intervote::nearest(kHeading, arc, 20), 10);
   EXPECT_EQ(intervote::nearest(kHeading, arc, 100), 10);
   EXPECT_EQ(intervote::nearest(kHeading, arc, 340), 350);
@@ -215,9 +271,9 @@ TEST(Circle, NearestPointOfAnArc) {
 }
 
 TEST(Circle, Intersects) {
-  EXPECT_TRUE(intervote::intersects(kHeading, {350, 370}, {10, 20}));  // touch at 10
-  EXPECT_FALSE(intervote::intersects(kHeading, {350, 370}, {11, 20}));
-  EXPECT_TRUE(intervote::intersects(kHeading, {300, 420}, {30, 330}));
+  EXPECT_TRUE(intervote::intersects(kHeading, {350, 10}, {10, 20}));  // touch at 10
+  EXPECT_FALSE(intervote::intersects(kHeading, {350, 10}, {11, 20}));
+  EXPECT_TRUE(intervote::intersects(kHeading, {300, 60}, {30, 330}));
   EXPECT_TRUE(intervote::intersects(kHeading, {340, 350}, {0, 360}));
   EXPECT_FALSE(intervote::intersects(kX, {0, 1}, {2, 3}));
 }
@@ -228,62 +284,82 @@ TEST(CircleDifference, WholeCircleMinusAnArcIsOneArcThroughTheSeam) {
   const Split s = diff(kHeading, {0, 360}, {40, 80});
   ASSERT_EQ(s.outside.size(), 1u);
   EXPECT_EQ(s.outside[0].lo, 80);
-  EXPECT_EQ(s.outside[0].hi, 400);  // [80, 40] unrolled
-  EXPECT_EQ(intervote::hi_on_circle(kHeading, s.outside[0]), 40);
+  EXPECT_EQ(s.outside[0].hi, 40);  // [80, 40], stored as printed
+  EXPECT_EQ(intervote::width(kHeading, s.outside[0]), 320);
   EXPECT_EQ(s.inside, (Intervals{{40, 80}}));
 }
 
 TEST(CircleDifference, WholeCircleMinusAnArcAcrossTheSeam) {
   // 360 minus [350, 10] leaves [10, 350].
-  EXPECT_EQ(diff(kHeading, {0, 360}, {350, 370}).outside, (Intervals{{10, 350}}));
+  EXPECT_EQ(diff(kHeading, {0, 360}, {350, 10}).outside, (Intervals{{10, 350}}));
+}
+
+TEST(CircleDifference, WholeCircleMinusAnArcEndingAtTheSeam) {
+  // 360 minus [300, 360] (or [300, 0]) leaves [0, 300]; minus [0, 60] it leaves [60, 360]:
+  // a result is written with hi = max rather than min.
+  EXPECT_EQ(diff(kHeading, {0, 360}, {300, 360}).outside, (Intervals{{0, 300}}));
+  EXPECT_EQ(diff(kHeading, {0, 360}, {300, 0}).outside, (Intervals{{0, 300}}));
+  EXPECT_EQ(diff(kHeading, {0, 360}, {0, 60}).outside, (Intervals{{60, 360}}));
+}
+
+TEST(CircleDifference, ResultsEndAtMaxRatherThanMin) {
+  // [300, 60] minus [0, 90] = [300, 360], not [300, 0].
+  const Split s = diff(kHeading, {300, 60}, {0, 90});
+  EXPECT_EQ(s.outside, (Intervals{{300, 360}}));
+  EXPECT_EQ(s.inside, (Intervals{{0, 60}}));
+  // [300, 0] minus [330, 340] = [300, 330] and [340, 360].
+  EXPECT_EQ(diff(kHeading, {300, 0}, {330, 340}).outside, (Intervals{{300, 330}, {340, 360}}));
+  // [300, 60] meets [200, 0] in [300, 360].
+  EXPECT_EQ(meet(kHeading, {300, 60}, {200, 0}), (Intervals{{300, 360}}));
 }
 
 TEST(CircleDifference, ArcAcrossTheSeamMinusAnArcInsideIt) {
   // [300, 60] minus [350, 10] = [300, 350] and [10, 60].
-  const Split s = diff(kHeading, {300, 420}, {350, 370});
+  const Split s = diff(kHeading, {300, 60}, {350, 10});
   EXPECT_EQ(s.outside, (Intervals{{10, 60}, {300, 350}}));
-  EXPECT_EQ(s.inside, (Intervals{{350, 370}}));
+  EXPECT_EQ(s.inside, (Intervals{{350, 10}}));
 }
 
 TEST(CircleDifference, ArcAcrossTheSeamMinusAnArcAfterTheSeam) {
   // [350, 10] minus [0, 5] = [350, 360] and [5, 10]: the seam point itself is forbidden.
-  const Split s = diff(kHeading, {350, 370}, {0, 5});
+  const Split s = diff(kHeading, {350, 10}, {0, 5});
   EXPECT_EQ(s.outside, (Intervals{{5, 10}, {350, 360}}));
   EXPECT_EQ(s.inside, (Intervals{{0, 5}}));
 }
 
 TEST(CircleDifference, ArcMinusAnArcMeetingBothEnds) {
   // [300, 60] minus [30, 330] = [330, 30], and the intersection is two arcs.
-  const Split s = diff(kHeading, {300, 420}, {30, 330});
-  EXPECT_EQ(s.outside, (Intervals{{330, 390}}));
+  const Split s = diff(kHeading, {300, 60}, {30, 330});
+  EXPECT_EQ(s.outside, (Intervals{{330, 30}}));
   EXPECT_EQ(s.inside, (Intervals{{30, 60}, {300, 330}}));
 }
 
 TEST(CircleDifference, CoveredArcIsRemoved) {
-  EXPECT_TRUE(diff(kHeading, {350, 370}, {340, 380}).outside.empty());
-  EXPECT_TRUE(diff(kHeading, {350, 370}, {0, 360}).outside.empty());
+  EXPECT_TRUE(diff(kHeading, {350, 10}, {340, 20}).outside.empty());
+  EXPECT_TRUE(diff(kHeading, {350, 10}, {0, 360}).outside.empty());
   EXPECT_TRUE(diff(kHeading, {0, 360}, {0, 360}).outside.empty());
 }
 
 TEST(CircleDifference, ComplementTouchingBothEndsKeepsTheArc) {
   // [350, 10] minus [10, 350]: they share only the points 10 and 350.
-  EXPECT_EQ(diff(kHeading, {350, 370}, {10, 350}).outside, (Intervals{{350, 370}}));
+  EXPECT_EQ(diff(kHeading, {350, 10}, {10, 350}).outside, (Intervals{{350, 10}}));
 }
 
 TEST(CircleDifference, DisjointArcIsKept) {
-  EXPECT_EQ(diff(kHeading, {350, 370}, {90, 180}).outside, (Intervals{{350, 370}}));
+  EXPECT_EQ(diff(kHeading, {350, 10}, {90, 180}).outside, (Intervals{{350, 10}}));
 }
 
 TEST(CircleIntersection, TwoArcsMeetTwice) {
-  EXPECT_EQ(meet(kHeading, {300, 420}, {30, 330}), (Intervals{{30, 60}, {300, 330}}));
+  EXPECT_EQ(meet(kHeading, {300, 60}, {30, 330}), (Intervals{{30, 60}, {300, 330}}));
 }
 
 TEST(CircleIntersection, AcrossTheSeam) {
-  EXPECT_EQ(meet(kHeading, {350, 370}, {0, 20}), (Intervals{{0, 10}}));
-  EXPECT_EQ(meet(kHeading, {350, 370}, {340, 355}), (Intervals{{350, 355}}));
-  EXPECT_EQ(meet(kHeading, {350, 370}, {0, 360}), (Intervals{{350, 370}}));
+  EXPECT_EQ(meet(kHeading, {350, 10}, {0, 20}), (Intervals{{0, 10}}));
+  EXPECT_EQ(meet(kHeading, {350, 10}, {340, 355}), (Intervals{{350, 355}}));
+  EXPECT_EQ(meet(kHeading, {350, 10}, {340, 5}), (Intervals{{350, 5}}));  // both through it
+  EXPECT_EQ(meet(kHeading, {350, 10}, {0, 360}), (Intervals{{350, 10}}));
   EXPECT_EQ(meet(kHeading, {0, 360}, {40, 80}), (Intervals{{40, 80}}));
-  EXPECT_TRUE(meet(kHeading, {350, 370}, {20, 30}).empty());
+  EXPECT_TRUE(meet(kHeading, {350, 10}, {20, 30}).empty());
 }
 
 TEST(LinearIntersection, Cases) {
@@ -297,40 +373,42 @@ TEST(LinearIntersection, Cases) {
 TEST(Hull, ArcsEitherSideOfTheSeam) {
   const Interval h = intervote::hull(kHeading, {{350, 360}, {0, 10}});
   EXPECT_EQ(h.lo, 350);
-  EXPECT_EQ(h.width(), 20);
-  EXPECT_EQ(intervote::hi_on_circle(kHeading, h), 10);
+  EXPECT_EQ(intervote::width(kHeading, h), 20);
+  EXPECT_EQ(h.hi, 10);
 }
 
 TEST(Hull, LeavesOutTheLargestGap) {
   // Gaps: 10..100 (90), 110..200 (90), 210..360 (150): the hull is [0, 210].
   EXPECT_EQ(intervote::hull(kHeading, {{0, 10}, {100, 110}, {200, 210}}), (Interval{0, 210}));
   // Gaps 200..300 (100) and 60..150 (90): the hull is [300, 200] through the seam.
-  const Interval h = intervote::hull(kHeading, {{150, 200}, {300, 420}});
+  const Interval h = intervote::hull(kHeading, {{150, 200}, {300, 60}});
   EXPECT_EQ(h.lo, 300);
-  EXPECT_EQ(intervote::hi_on_circle(kHeading, h), 200);
-  EXPECT_EQ(h.width(), 260);
+  EXPECT_EQ(h.hi, 200);
+  EXPECT_EQ(intervote::width(kHeading, h), 260);
 }
 
 TEST(Hull, ArcInsideAnArcThroughTheSeam) {
-  EXPECT_EQ(intervote::hull(kHeading, {{20, 40}, {80, 400}}), (Interval{80, 400}));
+  EXPECT_EQ(intervote::hull(kHeading, {{20, 40}, {80, 40}}), (Interval{80, 40}));
 }
 
 TEST(Hull, ArcThroughTheSeamCoversAnArcAfterIt) {
   // [300, 40] already contains [0, 10]: the hull is [300, 40], not [300, 10].
-  EXPECT_EQ(intervote::hull(kHeading, {{0, 10}, {300, 400}}), (Interval{300, 400}));
-  EXPECT_EQ(intervote::hull(kHeading, {{0, 60}, {300, 400}}), (Interval{300, 420}));
+  EXPECT_EQ(intervote::hull(kHeading, {{0, 10}, {300, 40}}), (Interval{300, 40}));
+  EXPECT_EQ(intervote::hull(kHeading, {{0, 60}, {300, 40}}), (Interval{300, 60}));
 }
 
 TEST(Hull, EqualGapsLeaveOutTheOneThatStartsFirst) {
   // Gaps 10..180 and 190..360 are both 170 wide; the first (from 10) is left out: [180, 10].
   const Interval h = intervote::hull(kHeading, {{0, 10}, {180, 190}});
   EXPECT_EQ(h.lo, 180);
-  EXPECT_EQ(intervote::hi_on_circle(kHeading, h), 10);
+  EXPECT_EQ(h.hi, 10);
 }
 
 TEST(Hull, CoveringArcsGiveTheWholeCircle) {
-  EXPECT_EQ(intervote::hull(kHeading, {{0, 200}, {150, 370}}).width(), 360);
-  EXPECT_EQ(intervote::hull(kHeading, {{10, 20}, {0, 360}}).width(), 360);
+  // [0, 200] and [150, 10] cover the circle: the whole circle, [0, 360].
+  EXPECT_EQ(intervote::hull(kHeading, {{0, 200}, {150, 10}}), (Interval{0, 360}));
+  EXPECT_EQ(intervote::width(kHeading, intervote::hull(kHeading, {{0, 200}, {150, 10}})), 360);
+  EXPECT_EQ(intervote::hull(kHeading, {{10, 20}, {0, 360}}), (Interval{0, 360}));
 }
 
 TEST(Hull, Linear) {

@@ -69,14 +69,14 @@ TEST(LinearMeasure, Median) {
 TEST(CircularMeasure, HausdorffAcrossTheSeam) {
   // V = [350,10], W = [20,40]. Farthest point of V from W: 350 (30 away from 20). Farthest point
   // of W from V: 40 (30 away from 10). 30 / 180.
-  EXPECT_DOUBLE_EQ(hausdorff(kHeading, {350, 370}, {20, 40}), 30.0 / 180);
-  EXPECT_DOUBLE_EQ(hausdorff(kHeading, {20, 40}, {350, 370}), 30.0 / 180);
+  EXPECT_DOUBLE_EQ(hausdorff(kHeading, {350, 10}, {20, 40}), 30.0 / 180);
+  EXPECT_DOUBLE_EQ(hausdorff(kHeading, {20, 40}, {350, 10}), 30.0 / 180);
 }
 
 TEST(CircularMeasure, HausdorffOfOppositeArcs) {
   // V = [350,10], W = [170,190]. The point 0 of V is 170 from W (both ends); 350 is 160 from 190.
   // Symmetric: 170 / 180.
-  EXPECT_DOUBLE_EQ(hausdorff(kHeading, {350, 370}, {170, 190}), 170.0 / 180);
+  EXPECT_DOUBLE_EQ(hausdorff(kHeading, {350, 10}, {170, 190}), 170.0 / 180);
 }
 
 TEST(CircularMeasure, HausdorffCountsTheFarthestInteriorPoint) {
@@ -84,11 +84,11 @@ TEST(CircularMeasure, HausdorffCountsTheFarthestInteriorPoint) {
   // V), not an endpoint of W: 175 / 180. The endpoint formula would say 340.
   EXPECT_DOUBLE_EQ(hausdorff(kHeading, {0, 10}, {0, 350}), 175.0 / 180);
   // V = [340,20] contains W = [350,10]: V's ends are 10 from W's ends.
-  EXPECT_DOUBLE_EQ(hausdorff(kHeading, {340, 380}, {350, 370}), 10.0 / 180);
+  EXPECT_DOUBLE_EQ(hausdorff(kHeading, {340, 20}, {350, 10}), 10.0 / 180);
   // The arc [80,40] (through the seam) against [20,40]: 210 is 170 from [20,40].
-  EXPECT_DOUBLE_EQ(hausdorff(kHeading, {20, 40}, {80, 400}), 170.0 / 180);
+  EXPECT_DOUBLE_EQ(hausdorff(kHeading, {20, 40}, {80, 40}), 170.0 / 180);
   // ... and against [120,200]: 340 is 140 from [120,200].
-  EXPECT_DOUBLE_EQ(hausdorff(kHeading, {120, 200}, {80, 400}), 140.0 / 180);
+  EXPECT_DOUBLE_EQ(hausdorff(kHeading, {120, 200}, {80, 40}), 140.0 / 180);
   // Disjoint arcs [20,40] and [120,200]: 200 is 160 from 40; 20 is 100 from 120.
   EXPECT_DOUBLE_EQ(hausdorff(kHeading, {20, 40}, {120, 200}), 160.0 / 180);
 }
@@ -100,29 +100,28 @@ TEST(CircularMeasure, HausdorffWithTheWholeCircle) {
   // 270 is 90 from the half circle [0,180].
   EXPECT_DOUBLE_EQ(hausdorff(kHeading, {0, 360}, {0, 180}), 0.5);
   EXPECT_EQ(hausdorff(kHeading, {0, 360}, {0, 360}), 0.0);
-  EXPECT_EQ(hausdorff(kHeading, {350, 370}, {350, 370}), 0.0);
+  EXPECT_EQ(hausdorff(kHeading, {350, 10}, {350, 10}), 0.0);
 }
 
 TEST(CircularMeasure, Dissemblance) {
   // g(350,20) + g(10,40) = 30 + 30, over P.
-  EXPECT_DOUBLE_EQ(measure(kHeading, Measure::dissemblance, Scale::domain, {350, 370}, {20, 40}),
+  EXPECT_DOUBLE_EQ(measure(kHeading, Measure::dissemblance, Scale::domain, {350, 10}, {20, 40}),
                    60.0 / 360);
   // The whole circle starts and ends at min = 0: g(0,90) + g(0,180) = 270.
   EXPECT_DOUBLE_EQ(measure(kHeading, Measure::dissemblance, Scale::domain, {0, 360}, {90, 180}),
                    270.0 / 360);
   // Pair scale: hull([350,10] ∪ [20,40]) = [350,40], 50 wide: 60 / 100.
-  EXPECT_DOUBLE_EQ(measure(kHeading, Measure::dissemblance, Scale::pair, {350, 370}, {20, 40}),
-                   0.6);
+  EXPECT_DOUBLE_EQ(measure(kHeading, Measure::dissemblance, Scale::pair, {350, 10}, {20, 40}), 0.6);
 }
 
 TEST(CircularMeasure, Median) {
   // Midpoints 0 and 180.
-  EXPECT_DOUBLE_EQ(measure(kHeading, Measure::median, Scale::domain, {350, 370}, {170, 190}), 1.0);
+  EXPECT_DOUBLE_EQ(measure(kHeading, Measure::median, Scale::domain, {350, 10}, {170, 190}), 1.0);
   // Midpoints 0 and 30.
-  EXPECT_DOUBLE_EQ(measure(kHeading, Measure::median, Scale::domain, {350, 370}, {20, 40}),
+  EXPECT_DOUBLE_EQ(measure(kHeading, Measure::median, Scale::domain, {350, 10}, {20, 40}),
                    30.0 / 180);
   // The whole circle's midpoint is 180; [340, 20]'s is 0.
-  EXPECT_DOUBLE_EQ(measure(kHeading, Measure::median, Scale::domain, {0, 360}, {340, 380}), 1.0);
+  EXPECT_DOUBLE_EQ(measure(kHeading, Measure::median, Scale::domain, {0, 360}, {340, 20}), 1.0);
 }
 
 // ---- combination over components, indifference --------------------------------------------------
@@ -136,7 +135,7 @@ Alternative goal() {
 TEST(PreferenceMeasure, Combinations) {
   // Goal = [1,1] x [20,40] against [1,2.5] x [80,40]: speed max(0, 1.5)/3 = 0.5;
   // heading 170/180 (see above).
-  const Box w{{1, 2.5}, {80, 400}};
+  const Box w{{1, 2.5}, {80, 40}};
   const double s = 0.5, h = 170.0 / 180;
   PreferenceOptions o;
   o.combine = Combine::sum;
@@ -153,7 +152,7 @@ TEST(PreferenceMeasure, IndifferentComponentsAreLeftOut) {
   const Alternative fast = Alternative::from_bounds(kMotion, {{"speed", {1, 3}}});
   EXPECT_TRUE(fast.indifferent[1]);
   PreferenceOptions o;
-  EXPECT_DOUBLE_EQ(intervote::preference_measure(kMotion, o, {fast}, {{1, 2.5}, {80, 400}}),
+  EXPECT_DOUBLE_EQ(intervote::preference_measure(kMotion, o, {fast}, {{1, 2.5}, {80, 40}}),
                    0.5 / 3);
   // A narrow heading would otherwise be far from "any heading"; indifference ignores it.
   EXPECT_DOUBLE_EQ(intervote::preference_measure(kMotion, o, {fast}, {{1, 2.5}, {5, 5}}), 0.5 / 3);

@@ -2,7 +2,10 @@
 
 // Random cases and independent geometry for the property tests. The geometry here is written
 // from the definitions (overlap lengths by rotating arcs, membership modulo the period, gaps
-// between arcs), not with the library's helpers, so that it can check them.
+// between arcs), not with the library's helpers, so that it can check them. An arc is stored as
+// the user writes it (lo in [min, max), hi in [min, max], lo > hi through the seam, [min, max]
+// the whole circle); this file reads it as lo .. lo + extent on an unrolled line, with the
+// extent computed here (`extent`), never by the library.
 
 #include <gtest/gtest.h>
 
@@ -75,7 +78,8 @@ inline double value(Gen& g, bool grid, double lo, double hi) {
               : g.uni(lo, hi);
 }
 
-// A proposal, in the stored form (arcs unrolled), inside the domain.
+// A proposal, in the stored form, inside the domain. An arc that ends at the seam is written
+// with hi = max or (as a C++ caller may) hi = min.
 inline Box random_proposal(Gen& g, const Domain& d, bool grid) {
   Box b;
   for (const Component& c : d.components()) {
@@ -91,7 +95,14 @@ inline Box random_proposal(Gen& g, const Domain& d, bool grid) {
       double lo = value(g, grid, c.min, c.max);
       if (lo >= c.max) lo = c.min;
       const double w = r < 0.22 ? 0.0 : value(g, grid, 0, p);
-      b.push_back({lo, lo + w});
+      if (w >= p) {
+        b.push_back({c.min, c.max});  // a whole period is the whole circle
+        continue;
+      }
+      double hi = lo + w;
+      if (hi > c.max) hi -= p;  // through the seam: lo > hi
+      if (hi == c.max && w > 0 && g.chance(0.5)) hi = c.min;
+      b.push_back({lo, hi});
     }
   }
   return b;
@@ -147,11 +158,19 @@ inline double mod(double x, double p) {
   return t;
 }
 
+// Length of a stored interval: hi - lo on a line; on a circle the length of the arc from lo
+// forward to hi (hi < lo passes through the seam, [min, max] is a whole period, lo == hi a
+// point).
+inline double extent(const Component& c, const Interval& v) {
+  if (!c.circular || v.lo <= v.hi) return v.hi - v.lo;
+  return (c.max - v.lo) + (v.hi - c.min);
+}
+
 // Length of the overlap of two closed intervals (arcs: rotate a to start at 0 and meet the two
 // copies of b that can reach [0, |a|]).
 inline double overlap(const Component& c, const Interval& a, const Interval& b) {
   if (!c.circular) return std::max(0.0, std::min(a.hi, b.hi) - std::max(a.lo, b.lo));
-  const double p = c.width(), wa = a.width(), wb = b.width();
+  const double p = c.width(), wa = extent(c, a), wb = extent(c, b);
   const double s = mod(b.lo - a.lo, p);
   const double first = std::max(0.0, std::min(wa, s + wb) - s);
   const double second = std::max(0.0, std::min(wa, s - p + wb));
@@ -161,49 +180,49 @@ inline double overlap(const Component& c, const Interval& a, const Interval& b) 
 // x in the closed interval, with tolerance tol (exact with tol = 0).
 inline bool member(const Component& c, const Interval& v, double x, double tol) {
   if (!c.circular) return v.lo - tol <= x && x <= v.hi + tol;
-  const double p = c.width();
-  if (v.width() >= p - tol) return true;
+  const double p = c.width(), w = extent(c, v);
+  if (w >= p - tol) return true;
   double t = mod(x - v.lo, p);
   if (t > p - tol) t -= p;
-  return t >= -tol && t <= v.width() + tol;
+  return t >= -tol && t <= w + tol;
 }
 
 // x outside the closed interval by more than tol.
 inline bool clearly_outside(const Component& c, const Interval& v, double x, double tol) {
   if (!c.circular) return x < v.lo - tol || x > v.hi + tol;
-  const double p = c.width();
-  if (v.width() >= p) return false;
+  const double p = c.width(), w = extent(c, v);
+  if (w >= p) return false;
   const double t = mod(x - v.lo, p);
-  return t > v.width() + tol && t < p - tol;
+  return t > w + tol && t < p - tol;
 }
 
 // x inside the closed interval, by more than tol when tol > 0.
 inline bool clearly_inside(const Component& c, const Interval& v, double x, double tol) {
   if (tol == 0) return member(c, v, x, 0);
   if (!c.circular) return v.lo + tol < x && x < v.hi - tol;
-  const double p = c.width();
-  if (v.width() >= p) return true;
+  const double p = c.width(), w = extent(c, v);
+  if (w >= p) return true;
   const double t = mod(x - v.lo, p);
-  return tol < t && t < v.width() - tol;
+  return tol < t && t < w - tol;
 }
 
 // Interval b inside interval a.
 inline bool inside(const Component& c, const Interval& b, const Interval& a, double tol) {
   if (!c.circular) return a.lo - tol <= b.lo && b.hi <= a.hi + tol;
-  const double p = c.width();
-  if (a.width() >= p - tol) return true;
+  const double p = c.width(), wa = extent(c, a);
+  if (wa >= p - tol) return true;
   double s = mod(b.lo - a.lo, p);
   if (s > p - tol) s -= p;
-  return s >= -tol && s + b.width() <= a.width() + tol;
+  return s >= -tol && s + extent(c, b) <= wa + tol;
 }
 
 // Closed intervals share a point (exact).
 inline bool touch(const Component& c, const Interval& a, const Interval& b) {
   if (!c.circular) return a.lo <= b.hi && b.lo <= a.hi;
-  const double p = c.width();
-  if (a.width() >= p || b.width() >= p) return true;
+  const double p = c.width(), wa = extent(c, a), wb = extent(c, b);
+  if (wa >= p || wb >= p) return true;
   const double s = mod(b.lo - a.lo, p);
-  return s <= a.width() || s + b.width() >= p;
+  return s <= wa || s + wb >= p;
 }
 
 inline bool boxes_touch(const Domain& d, const Box& a, const Box& b) {
@@ -217,13 +236,14 @@ inline double covering_width(const Component& c, const std::vector<Interval>& ar
   const double p = c.width();
   std::vector<std::pair<double, double>> segs;
   for (const Interval& v : arcs) {
-    if (v.width() >= p) return p;
+    const double w = extent(c, v);
+    if (w >= p) return p;
     const double l = mod(v.lo - c.min, p);
-    if (l + v.width() <= p) {
-      segs.push_back({l, l + v.width()});
+    if (l + w <= p) {
+      segs.push_back({l, l + w});
     } else {
       segs.push_back({l, p});
-      segs.push_back({0, l + v.width() - p});
+      segs.push_back({0, l + w - p});
     }
   }
   std::sort(segs.begin(), segs.end());
@@ -249,7 +269,7 @@ struct Measurer {
   double vol(const Box& b) const {
     double v = 1;
     for (std::size_t i = 0; i < d.size(); ++i)
-      if (full[i]) v *= b[i].width();
+      if (full[i]) v *= extent(d[i], b[i]);
     return v;
   }
   double meet(const Box& b, const Box& r) const {
@@ -284,10 +304,13 @@ inline std::string describe(const Domain& d, const Box& a,
   return os.str();
 }
 
-inline Point point_in(Gen& g, const Box& b) {
+// A point of b, drawn on the unrolled line (lo .. lo + extent on a circle: wrap it afterwards).
+inline Point point_in(Gen& g, const Domain& d, const Box& b) {
   Point p;
-  for (const Interval& v : b)
-    p.push_back(v.degenerate() ? v.lo : g.uni(v.lo, v.hi));
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const Interval& v = b[i];
+    p.push_back(v.degenerate() ? v.lo : g.uni(v.lo, v.lo + extent(d[i], v)));
+  }
   return p;
 }
 

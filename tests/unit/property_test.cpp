@@ -47,10 +47,18 @@ void check_case(std::uint64_t seed, Coverage& cov) {
   double scale = 1;
   for (std::size_t i = 0; i < d.size(); ++i) {
     m.full.push_back(!a[i].degenerate());
-    if (m.full.back()) scale *= a[i].width();
+    if (m.full.back()) scale *= extent(d[i], a[i]);
   }
   const double vol_tol = 1e-9 * std::max(1.0, scale);
   auto tol_of = [&](const Component& c) { return grid ? 0.0 : 1e-9 * c.width(); };
+
+  // The values a bound of a result may take on component i.
+  auto known_bound = [&](std::size_t i, double x) {
+    if (x == d[i].min || x == d[i].max || x == a[i].lo || x == a[i].hi) return true;
+    for (const auto& r : rs)
+      if (x == r->box()[i].lo || x == r->box()[i].hi) return true;
+    return false;
+  };
 
   RegionPtr region = std::make_shared<BoxRegion>(dom, a);
   bool only_forbid = true;  // so far
@@ -61,8 +69,36 @@ void check_case(std::uint64_t seed, Coverage& cov) {
       const double met = m.meet(b, r->box());
       expected += r->mode() == Mode::keep ? met : m.vol(b) - met;
     }
+    const std::size_t boxes_before = boxes_of(region).size();
+    const double volume_before = region->measure();
+    // On the grid (exact), a restriction that changes nothing returns the region itself: a
+    // forbidden box that misses every box on some component (meets an interval of positive
+    // width in no length, or a single value not at all), a kept box containing every box.
+    bool unchanged = grid;
+    for (const Box& b : boxes_of(region)) {
+      if (r->mode() == Mode::forbid) {
+        bool misses = false;
+        for (std::size_t i = 0; i < d.size(); ++i)
+          misses = misses || (b[i].degenerate() ? !member(d[i], r->box()[i], b[i].lo, 0)
+                                                : overlap(d[i], b[i], r->box()[i]) == 0);
+        unchanged = unchanged && misses;
+      } else {
+        for (std::size_t i = 0; i < d.size(); ++i)
+          unchanged = unchanged && inside(d[i], b[i], r->box()[i], 0);
+      }
+    }
+    const RegionPtr before = region;
     region = r->apply(region);
+    if (unchanged) {
+      ASSERT_EQ(region.get(), before.get())
+          << "a restriction that changes nothing made a new region";
+    }
     const auto& boxes = boxes_of(region);
+    // A forbidden box that takes no volume leaves the boxes as they were (no needless slabs).
+    if (r->mode() == Mode::forbid && volume_before > 0 && expected == volume_before &&
+        std::all_of(m.full.begin(), m.full.end(), [](bool f) { return f; })) {
+      ASSERT_EQ(boxes.size(), boxes_before) << "a restriction that removes nothing split boxes";
+    }
     // The measure is the proposal's minus what the forbidden box took (or what the kept box
     // kept), step by step.
     double got = 0;
@@ -72,26 +108,31 @@ void check_case(std::uint64_t seed, Coverage& cov) {
     if (std::all_of(m.full.begin(), m.full.end(), [](bool f) { return f; })) {
       ASSERT_NEAR(region->measure(), expected, vol_tol);
     }
-    // Every box is well formed and inside the proposal.
+    // Every box is well formed and inside the proposal, and every bound is exact: one of the
+    // bounds it was computed from (the proposal's, the restrictions', the domain's), selected,
+    // never shifted by the period.
     for (const Box& b : boxes) {
       ASSERT_EQ(b.size(), d.size());
       for (std::size_t i = 0; i < d.size(); ++i) {
         const Component& c = d[i];
-        ASSERT_LE(b[i].lo, b[i].hi);
         if (c.circular) {
           ASSERT_GE(b[i].lo, c.min);
           ASSERT_LT(b[i].lo, c.max);
-          ASSERT_LE(b[i].width(), c.width());
+          ASSERT_GE(b[i].hi, c.min);
+          ASSERT_LE(b[i].hi, c.max);
         } else {
+          ASSERT_LE(b[i].lo, b[i].hi);
           ASSERT_GE(b[i].lo, c.min);
           ASSERT_LE(b[i].hi, c.max);
         }
+        ASSERT_TRUE(known_bound(i, b[i].lo)) << "component " << i << " lo " << b[i].lo;
+        ASSERT_TRUE(known_bound(i, b[i].hi)) << "component " << i << " hi " << b[i].hi;
         ASSERT_TRUE(inside(c, b[i], a[i], tol_of(c)))
             << "component " << i << " [" << b[i].lo << "," << b[i].hi << "]";
         // cl(A \ R) is full-dimensional in A: forbidding never leaves a lower-dimensional box
         // (a face of R touching A lies in the closure of the rest).
         if (only_forbid && m.full[i]) {
-          ASSERT_GT(b[i].width(), 0.0) << "degenerate box on component " << i;
+          ASSERT_GT(extent(c, b[i]), 0.0) << "degenerate box on component " << i;
         }
       }
     }
@@ -128,7 +169,7 @@ void check_case(std::uint64_t seed, Coverage& cov) {
   for (std::size_t i = 0; i < d.size(); ++i) {
     circ = circ || d[i].circular;
     for (const Box& b : boxes)
-      seam = seam || (d[i].circular && b[i].hi > d[i].max);
+      seam = seam || (d[i].circular && b[i].lo > b[i].hi && b[i].hi > d[i].min);
   }
   cov.circular += circ;
   cov.through_seam += seam;
@@ -145,7 +186,7 @@ void check_case(std::uint64_t seed, Coverage& cov) {
     }
     for (const Box& b : boxes_of(piece)) {
       for (int t = 0; t < 4; ++t) {
-        const Point p = wrapped(d, point_in(g, b));
+        const Point p = wrapped(d, point_in(g, d, b));
         EXPECT_TRUE(admitted(p)) << "own sample";
         EXPECT_TRUE(in_proposal(p));
         EXPECT_TRUE(piece->contains(p));
@@ -165,10 +206,11 @@ void check_case(std::uint64_t seed, Coverage& cov) {
 
   // Completeness: a point of the proposal that clearly satisfies every restriction is kept.
   for (int t = 0; t < 40; ++t) {
-    Point p = point_in(g, a);
+    Point p = point_in(g, d, a);
     if (grid && t % 2 == 0)  // integer points hit boundaries exactly
       for (std::size_t i = 0; i < d.size(); ++i) {
-        const double lo = std::ceil(a[i].lo), hi = std::floor(a[i].hi);
+        // On the unrolled line: an arc is lo .. lo + extent.
+        const double lo = std::ceil(a[i].lo), hi = std::floor(a[i].lo + extent(d[i], a[i]));
         if (!a[i].degenerate() && lo <= hi) p[i] = value(g, true, lo, hi);
       }
     p = wrapped(d, p);
@@ -218,8 +260,9 @@ void check_case(std::uint64_t seed, Coverage& cov) {
         parts.push_back(b[i]);
         EXPECT_TRUE(inside(d[i], b[i], h[i], tol_of(d[i]))) << "hull misses a box";
       }
+      EXPECT_TRUE(known_bound(i, h[i].lo) && known_bound(i, h[i].hi)) << "hull bound computed";
       if (d[i].circular) {
-        EXPECT_NEAR(h[i].width(), covering_width(d[i], parts), 1e-9 * d[i].width())
+        EXPECT_NEAR(extent(d[i], h[i]), covering_width(d[i], parts), 1e-9 * d[i].width())
             << "hull not tight on component " << i;
       } else {
         double lo = parts[0].lo, hi = parts[0].hi;
@@ -244,7 +287,7 @@ void check_case(std::uint64_t seed, Coverage& cov) {
 
 TEST(Property, RandomBoxesAndRestrictions) {
   Coverage cov;
-  for (std::uint64_t seed = 1; seed <= 2000; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 3000; ++seed) {
     check_case(seed, cov);
     if (::testing::Test::HasFailure()) break;  // one counterexample is enough to read
   }

@@ -36,7 +36,7 @@ TEST(Propose, IntervalsAsGiven) {
                                     std::nullopt);
   ASSERT_EQ(p.candidates.size(), 2u);
   EXPECT_EQ(p.candidates[0].box, (Box{{1, 3}, {0, 360}}));  // indifference: the whole domain
-  EXPECT_EQ(p.candidates[1].box, (Box{{1, 1}, {350, 370}}));
+  EXPECT_EQ(p.candidates[1].box, (Box{{1, 1}, {350, 10}}));
   EXPECT_EQ(p.candidates[1].behavior, 1u);
   EXPECT_EQ(p.candidates[1].proposal, 0u);
   ASSERT_EQ(p.preferred.size(), 2u);
@@ -167,7 +167,7 @@ TEST(Propose, BehaviourWithoutProposalStillHasAPreferenceList) {
 // ---- median_point -------------------------------------------------------------------------------
 
 TEST(MedianPoint, OfABoxAndOfAnArc) {
-  BoxRegion box(kMotion, Box{{1, 2}, {350, 370}});
+  BoxRegion box(kMotion, Box{{1, 2}, {350, 10}});
   EXPECT_EQ(intervote::median_point(box), (Point{1.5, 0}));
 }
 

@@ -63,7 +63,7 @@ TEST(MedianSelector, CentreOfABox) {
 }
 
 TEST(MedianSelector, CentreOfAnArcThroughTheSeam) {
-  const Fixture f(kMotion, {{{1, 2}, {350, 370}}});
+  const Fixture f(kMotion, {{{1, 2}, {350, 10}}});
   EXPECT_EQ(f.select(intervote::MedianSelector{}), (Point{1.5, 0}));
 }
 
@@ -125,7 +125,7 @@ TEST(UniformSelector, WeightsBoxesByArea) {
 }
 
 TEST(UniformSelector, DegenerateComponentIsPinned) {
-  const Fixture f(kMotion, {{{2, 2}, {350, 370}}});
+  const Fixture f(kMotion, {{{2, 2}, {350, 10}}});
   for (std::uint64_t seed = 0; seed < 100; ++seed) {
     const auto p = f.select(intervote::UniformSelector{}, seed);
     EXPECT_EQ((*p)[0], 2);
@@ -184,7 +184,7 @@ TEST(NormalCurrentSelector, WithoutCurrentValueOrWithAPinnedComponent) {
 
 TEST(NormalCurrentSelector, DrawsAcrossTheSeamAreWrapped) {
   // Current 355 in [350, 10], sigma 18 degrees: draws past 360 come back as 0..10.
-  const Fixture f(kCircle, {{{350, 370}}}, Point{355});
+  const Fixture f(kCircle, {{{350, 10}}}, Point{355});
   const intervote::NormalCurrentSelector s(0.05, 1000);
   int past_seam = 0;
   for (std::uint64_t seed = 0; seed < 300; ++seed) {
@@ -223,7 +223,7 @@ TEST(ClosestCurrentSelector, OutsideCurrentValueGoesToTheNearestPoint) {
 }
 
 TEST(ClosestCurrentSelector, GeodesicOnTheCircle) {
-  const std::vector<Box> arc{{{350, 370}}};  // [350, 10]
+  const std::vector<Box> arc{{{350, 10}}};
   EXPECT_EQ(Fixture(kCircle, arc, Point{20}).select(intervote::ClosestCurrentSelector{}),
             (Point{10}));
   EXPECT_EQ(Fixture(kCircle, arc, Point{340}).select(intervote::ClosestCurrentSelector{}),
