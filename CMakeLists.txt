@@ -11,6 +11,8 @@ option(INTERVOTE_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL
 option(INTERVOTE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(INTERVOTE_BUILD_CLI "Build the intervote program" ON)
 option(INTERVOTE_WERROR "Treat warnings as errors" OFF)
+option(INTERVOTE_WITH_CGAL "Build intervote::cgal (exact polygon restrictions, needs CGAL)" ON)
+option(INTERVOTE_WITH_NLOPT "Build intervote::nlopt (nonlinear restrictions, needs NLopt and muparser)" ON)
 
 include(GNUInstallDirs)
 
@@ -23,6 +25,12 @@ target_compile_options(intervote_warnings INTERFACE -Wall -Wextra -Wpedantic -Ws
                        -Wno-sign-conversion $<$<BOOL:${INTERVOTE_WERROR}>:-Werror>)
 
 add_subdirectory(src)
+if(INTERVOTE_WITH_CGAL)
+  add_subdirectory(solvers/cgal)
+endif()
+if(INTERVOTE_WITH_NLOPT)
+  add_subdirectory(solvers/nlopt)
+endif()
 if(INTERVOTE_BUILD_CLI)
   add_subdirectory(src/cli)
 endif()

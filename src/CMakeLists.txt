@@ -15,6 +15,7 @@ add_library(intervote_core
   json_input.cpp
   measure.cpp
   options.cpp
+  paved_region.cpp
   propose.cpp
   random.cpp
   scenario.cpp

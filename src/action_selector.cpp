@@ -163,6 +163,9 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
   for (AgendaItem& item : out.agenda)
     item.piece = pieces_so_far[item.behavior][item.proposal]++;
 
+  for (const AgendaItem& item : out.agenda)
+    out.undecided += item.region->undecided();
+
   // 4. elicit: every behaviour ranks the agenda by its measure
   const std::size_t n = out.agenda.size();
   out.measures.assign(behaviors.size(), std::vector<double>(n, 0.0));

@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "intervote/random.hpp"
+#include "intervote/restriction.hpp"
 
 namespace intervote {
 
@@ -74,6 +75,16 @@ RegionList BoxRegion::cells() const {
   for (const Box& b : boxes_)
     out.push_back(std::make_shared<BoxRegion>(domain_ptr(), b));
   return out;
+}
+
+Verdict BoxRegion::classify(const Box& b) const {
+  bool meets = false;
+  for (const Box& own : boxes_) {
+    if (inside(domain(), b, own)) return Verdict::inside;
+    meets = meets || cuts(domain(), b, own);
+  }
+  // Inside the union but in no single box is left undecided: a paving bisects it.
+  return meets ? Verdict::boundary : Verdict::outside;
 }
 
 RegionPtr BoxRegion::keep(const Box& k) const {

@@ -29,6 +29,17 @@ RegionPtr BoxRestriction::apply(const RegionPtr& region) const {
   return mode_ == Mode::keep ? region->keep(box_) : region->forbid(box_);
 }
 
+Verdict BoxRestriction::classify(const Box& b) const {
+  const Domain& d = *domain_;
+  if (mode_ == Mode::keep) {
+    if (inside(d, b, box_)) return Verdict::inside;
+    return cuts(d, b, box_) ? Verdict::boundary : Verdict::outside;
+  }
+  // F is the complement of R: b lies in cl(F) when R does not cut it, misses F inside R.
+  if (!cuts(d, b, box_)) return Verdict::inside;
+  return inside(d, b, box_) ? Verdict::outside : Verdict::boundary;
+}
+
 bool BoxRestriction::admits(const Point& x) const {
   if (mode_ == Mode::keep) return contains(*domain_, box_, x);
   // x ∈ cl(F) = the complement of R's interior.

@@ -255,6 +255,7 @@ ordered_json to_json(const Scenario& s, const Decision& dec) {
                       {"restriction", v.restriction},
                       {"removed", v.removed}});
   out["vetoes"] = std::move(vetoes);
+  if (dec.undecided > 0) out["undecided"] = dec.undecided;  // only a paving can leave any
   return out;
 }
 

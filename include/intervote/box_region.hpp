@@ -24,6 +24,7 @@ class BoxRegion final : public Region {
   bool is_box() const override { return boxes_.size() == 1; }
   RegionList pieces() const override;
   RegionList cells() const override;
+  Verdict classify(const Box& b) const override;
   RegionPtr keep(const Box& k) const override;
   RegionPtr forbid(const Box& r) const override;
   std::optional<Point> sample(Rng& rng) const override;

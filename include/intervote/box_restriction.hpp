@@ -30,6 +30,7 @@ class BoxRestriction final : public Restriction {
   std::string_view kind() const override { return "box"; }
   RegionPtr apply(const RegionPtr& region) const override;
   bool admits(const Point& x) const override;
+  Verdict classify(const Box& b) const override;
 
  private:
   std::shared_ptr<const Domain> domain_;

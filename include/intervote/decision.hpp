@@ -38,6 +38,9 @@ struct Decision {
   std::optional<std::size_t> winner;
   std::optional<Point> action;
   std::vector<Veto> vetoes;  // one per restriction, in application order
+  // Agenda entries that are neither proved non-empty nor proved empty (pieces of a paving that
+  // gave no witness point within its budget; kept by default, see PavingOptions).
+  std::size_t undecided = 0;
 
   bool locked() const { return !action.has_value(); }
 };

@@ -15,6 +15,8 @@ namespace intervote {
 
 class Rng;
 class Region;
+class Restriction;
+enum class Verdict;
 // Regions are immutable once built, so they are shared freely (never across a mutation).
 using RegionPtr = std::shared_ptr<const Region>;
 // Pieces or cells of a region: most regions have one or two, held without a heap allocation.
@@ -56,9 +58,18 @@ class Region : public std::enable_shared_from_this<Region> {
   // The finest natural parts (the boxes of a union of boxes), in canonical order.
   virtual RegionList cells() const = 0;
 
+  // Where box b lies relative to the region (a certified answer or boundary).
+  virtual Verdict classify(const Box& b) const = 0;
+
   // Region ∩ k and cl(region \ r) for a box: every kind supports the box algebra.
   virtual RegionPtr keep(const Box& k) const = 0;
   virtual RegionPtr forbid(const Box& r) const = 0;
+  // cl(region ∩ F) for a restriction this kind has no exact algebra for: by default a paving
+  // (PavedRegion) of this region under the restriction, certified by the restriction's classify.
+  virtual RegionPtr constrain(const std::shared_ptr<const Restriction>& r) const;
+  // Pieces of this region that are neither proved non-empty nor proved empty (a paving's
+  // undecided pieces); 0 for exact kinds.
+  virtual std::size_t undecided() const { return 0; }
 
   // A point drawn uniformly from the set, or nullopt if the kind cannot draw one.
   virtual std::optional<Point> sample(Rng& rng) const = 0;

@@ -4,14 +4,23 @@
 #include <string_view>
 
 #include "intervote/box.hpp"
+#include "intervote/paving_options.hpp"
 #include "intervote/region.hpp"
 
 namespace intervote {
 
+// Where a box lies relative to a closed set S (IBEX's YES / NO / MAYBE): inside, every point of
+// the box is in S; outside, no point of the box's interior is; boundary, neither is proved.
+// A classification may answer boundary when it cannot decide, never inside or outside wrongly.
+enum class Verdict { inside, outside, boundary };
+
+class Restriction;
+using RestrictionPtr = std::shared_ptr<const Restriction>;
+
 // A behaviour's restriction: a feasible set F (or a forbidden set R, F its complement).
 // Applying it to a region gives cl(region ∩ F). New kinds (polygons, nonlinear predicates)
 // implement this interface; the pipeline never asks which kind it holds.
-class Restriction {
+class Restriction : public std::enable_shared_from_this<Restriction> {
  public:
   virtual ~Restriction() = default;
 
@@ -21,8 +30,11 @@ class Restriction {
   virtual RegionPtr apply(const RegionPtr& region) const = 0;
   // x ∈ cl(F). For a forbidden set: x is not in the interior of R.
   virtual bool admits(const Point& x) const = 0;
+  // Where box b lies relative to cl(F) (a certified answer or boundary).
+  virtual Verdict classify(const Box& b) const = 0;
+  // How finely a region under this restriction is paved when no exact algebra applies (a
+  // paving under several restrictions takes the finest tolerance and the largest budgets).
+  virtual PavingOptions paving() const { return {}; }
 };
-
-using RestrictionPtr = std::shared_ptr<const Restriction>;
 
 }  // namespace intervote

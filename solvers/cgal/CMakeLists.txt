@@ -1,0 +1,1 @@
+# intervote::cgal — exact polygon restrictions and regions (CGAL Polygon_set_2 on Epeck).

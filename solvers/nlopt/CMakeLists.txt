@@ -1,0 +1,1 @@
+# intervote::nlopt — nonlinear restrictions (muparser expressions, interval classification, NLopt).
