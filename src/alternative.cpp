@@ -5,7 +5,7 @@
 namespace intervote {
 
 Alternative Alternative::any(const Domain& d) {
-  return {whole(d), std::vector<bool>(d.size(), true)};
+  return {whole(d), Flags(d.size(), true)};
 }
 
 Alternative Alternative::from_bounds(const Domain& d,

@@ -107,7 +107,7 @@ double normalized_distance(const Domain& d, const Point& a, const Point& b) {
 namespace {
 
 // Peels `a` (already narrowed to r's slab on components < i) along component i.
-void peel(const Domain& d, const Box& r, Box& a, std::size_t i, std::vector<Box>& out) {
+void peel(const Domain& d, const Box& r, Box& a, std::size_t i, BoxList& out) {
   if (i == d.size()) return;  // inside r on every component: removed
   IntervalList outside, inside;
   difference(d[i], a[i], r[i], outside, inside);
@@ -129,7 +129,7 @@ void peel(const Domain& d, const Box& r, Box& a, std::size_t i, std::vector<Box>
   a[i] = saved;
 }
 
-void intersect_from(const Domain& d, const Box& k, Box& a, std::size_t i, std::vector<Box>& out) {
+void intersect_from(const Domain& d, const Box& k, Box& a, std::size_t i, BoxList& out) {
   if (i == d.size()) {
     out.push_back(a);
     return;
@@ -169,7 +169,7 @@ bool inside(const Domain& d, const Box& a, const Box& k) {
   return true;
 }
 
-void subtract(const Domain& d, const Box& a, const Box& r, std::vector<Box>& out) {
+void subtract(const Domain& d, const Box& a, const Box& r, BoxList& out) {
   // Without this, a restriction that misses a on a later component would still cut a into
   // slabs along the earlier ones.
   if (!cuts(d, a, r)) {
@@ -180,12 +180,12 @@ void subtract(const Domain& d, const Box& a, const Box& r, std::vector<Box>& out
   peel(d, r, work, 0, out);
 }
 
-void intersect(const Domain& d, const Box& a, const Box& k, std::vector<Box>& out) {
+void intersect(const Domain& d, const Box& a, const Box& k, BoxList& out) {
   Box work = a;
   intersect_from(d, k, work, 0, out);
 }
 
-Box hull(const Domain& d, const std::vector<Box>& boxes) {
+Box hull(const Domain& d, std::span<const Box> boxes) {
   if (boxes.size() == 1) return boxes.front();
   Box h(d.size());
   std::vector<Interval> parts;

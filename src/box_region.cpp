@@ -8,7 +8,7 @@
 
 namespace intervote {
 
-BoxRegion::BoxRegion(std::shared_ptr<const Domain> domain, std::vector<Box> boxes)
+BoxRegion::BoxRegion(std::shared_ptr<const Domain> domain, BoxList boxes)
     : Region(std::move(domain)), boxes_(std::move(boxes)) {
   std::sort(boxes_.begin(), boxes_.end(), canonical_less);
 }
@@ -47,7 +47,7 @@ RegionList BoxRegion::pieces() const {
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j)
       if (intersects(domain(), boxes_[i], boxes_[j])) parent[root(j)] = root(i);
-  std::vector<std::vector<Box>> groups;
+  std::vector<BoxList> groups;
   std::vector<std::size_t> group_of(n, n);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t r = root(i);
@@ -93,7 +93,7 @@ RegionPtr BoxRegion::keep(const Box& k) const {
     all_inside = all_inside && inside(domain(), b, k);
   if (all_inside)
     if (RegionPtr self = shared_self()) return self;
-  std::vector<Box> out;
+  BoxList out;
   for (const Box& b : boxes_)
     intersect(domain(), b, k, out);
   return std::make_shared<BoxRegion>(domain_ptr(), std::move(out));
@@ -105,7 +105,7 @@ RegionPtr BoxRegion::forbid(const Box& r) const {
     any_cut = any_cut || cuts(domain(), b, r);
   if (!any_cut)
     if (RegionPtr self = shared_self()) return self;
-  std::vector<Box> out;
+  BoxList out;
   for (const Box& b : boxes_)
     subtract(domain(), b, r, out);
   return std::make_shared<BoxRegion>(domain_ptr(), std::move(out));

@@ -13,7 +13,7 @@ bool interval_less(const Interval& a, const Interval& b) {
 }
 
 // Appends the Cartesian product of `values` over the joker components of `a`.
-void expand_jokers(const Alternative& a, const std::vector<bool>& joker,
+void expand_jokers(const Alternative& a, const Flags& joker,
                    const std::vector<std::vector<Interval>>& values, std::size_t behavior,
                    std::size_t proposal, std::vector<Candidate>& out) {
   Box box = a.box;

@@ -5,15 +5,19 @@
 #include <vector>
 
 #include "intervote/box.hpp"
+#include "intervote/detail/small_vector.hpp"
 
 namespace intervote {
 
 // What one behaviour proposes: one interval per component (a degenerate [v, v] is a discrete
 // value), or indifference ("any") — the whole component for restriction purposes, ignored by
 // the behaviour's own preference measure (DESIGN §3.4).
+// One flag per component, up to 8 stored inline (copying an alternative does not allocate).
+using Flags = boost::container::small_vector<bool, 8>;
+
 struct Alternative {
   Box box;
-  std::vector<bool> indifferent;  // one flag per component
+  Flags indifferent;  // one flag per component
 
   // The whole domain, indifferent on every component: `"propose": {}`.
   static Alternative any(const Domain& d);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,8 @@ using Point = std::vector<double>;
 // A closed box, one interval per component in domain order. Up to 4 components are stored
 // inline, so the box algebra of the paper's 2-component actions does not touch the heap.
 using Box = boost::container::small_vector<Interval, 4>;
+// Boxes of one region: a single box is stored inline.
+using BoxList = boost::container::small_vector<Box, 1>;
 
 // Checks a box built in C++: one interval per component, finite, lo <= hi, an arc stored as
 // Interval says (lo in [min, min + P), width at most P); with `within_domain` also inside the
@@ -45,11 +48,14 @@ bool inside(const Domain& d, const Box& a, const Box& k);
 // cl(a \ r), peeled in component order (DESIGN §3.2): the parts of a outside r along component
 // 1, then inside r's slab of component 1 the parts outside r along component 2, and so on.
 // Appends at most 2n boxes (a few more on circles, where a slab may have two arcs) to `out`.
-void subtract(const Domain& d, const Box& a, const Box& r, std::vector<Box>& out);
+void subtract(const Domain& d, const Box& a, const Box& r, BoxList& out);
 // a ∩ k, appended to `out` (several boxes only when an arc meets an arc twice).
-void intersect(const Domain& d, const Box& a, const Box& k, std::vector<Box>& out);
+void intersect(const Domain& d, const Box& a, const Box& k, BoxList& out);
 // The interval hull of boxes (the smallest box containing them all).
-Box hull(const Domain& d, const std::vector<Box>& boxes);
+Box hull(const Domain& d, std::span<const Box> boxes);
+inline Box hull(const Domain& d, const BoxList& boxes) {
+  return hull(d, std::span<const Box>(boxes.data(), boxes.size()));
+}
 
 // Canonical order of boxes (DESIGN §3.3): lower bounds lexicographically in component order,
 // then upper bounds.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "intervote/region.hpp"
@@ -10,10 +11,12 @@ namespace intervote {
 // applying box restrictions to a box (DESIGN §3.1–3.2).
 class BoxRegion final : public Region {
  public:
-  BoxRegion(std::shared_ptr<const Domain> domain, std::vector<Box> boxes);
+  BoxRegion(std::shared_ptr<const Domain> domain, BoxList boxes);
+  BoxRegion(std::shared_ptr<const Domain> domain, std::span<const Box> boxes)
+      : BoxRegion(std::move(domain), BoxList(boxes.begin(), boxes.end())) {}
   BoxRegion(std::shared_ptr<const Domain> domain, Box box);
 
-  const std::vector<Box>& boxes() const { return boxes_; }
+  const BoxList& boxes() const { return boxes_; }
 
   std::string_view kind() const override { return "box"; }
   bool empty() const override { return boxes_.empty(); }
@@ -31,7 +34,7 @@ class BoxRegion final : public Region {
   std::optional<Point> nearest(const Point& x) const override;
 
  private:
-  std::vector<Box> boxes_;
+  BoxList boxes_;
 };
 
 }  // namespace intervote

@@ -25,7 +25,7 @@ using intervote::Interval;
 using intervote::Point;
 using intervote::RegionPtr;
 using ivtest::sorted;
-using Boxes = std::vector<Box>;
+using Boxes = intervote::BoxList;
 using Mode = BoxRestriction::Mode;
 
 std::shared_ptr<const Domain> domain(std::vector<Component> cs) {

@@ -40,7 +40,7 @@ TEST(Property, RandomDecisions) {
     for (long b = 0; b < nb; ++b) {
       Behavior beh{"b" + std::to_string(b), {}, {}};
       if (g.chance(0.85)) {
-        Alternative alt{random_proposal(g, d, true), std::vector<bool>(d.size(), false)};
+        Alternative alt{random_proposal(g, d, true), intervote::Flags(d.size(), false)};
         for (std::size_t i = 0; i < d.size(); ++i)
           if (g.chance(0.2)) {
             alt.box[i] = {d[i].min, d[i].max};

@@ -41,10 +41,10 @@ TEST(Alternative, AnyAndFromBounds) {
   const Domain d({{"speed", 0, 3, false}, {"heading", 0, 360, true}});
   const auto any = intervote::Alternative::any(d);
   EXPECT_EQ(any.box, (intervote::Box{{0, 3}, {0, 360}}));
-  EXPECT_EQ(any.indifferent, (std::vector<bool>{true, true}));
+  EXPECT_EQ(any.indifferent, (intervote::Flags{true, true}));
   const auto a = intervote::Alternative::from_bounds(d, {{"heading", {350, 10}}});
   EXPECT_EQ(a.box, (intervote::Box{{0, 3}, {350, 10}}));
-  EXPECT_EQ(a.indifferent, (std::vector<bool>{true, false}));
+  EXPECT_EQ(a.indifferent, (intervote::Flags{true, false}));
   EXPECT_THROW(intervote::Alternative::from_bounds(d, {{"heading", {1, 2}}, {"heading", {3, 4}}}),
                InputError);
 }

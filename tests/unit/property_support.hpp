@@ -280,7 +280,7 @@ struct Measurer {
   }
 };
 
-inline const std::vector<Box>& boxes_of(const RegionPtr& r) {
+inline const intervote::BoxList& boxes_of(const RegionPtr& r) {
   return dynamic_cast<const BoxRegion&>(*r).boxes();
 }
 

@@ -44,4 +44,9 @@ inline std::vector<Box> sorted(std::vector<Box> v) {
   return v;
 }
 
+inline intervote::BoxList sorted(intervote::BoxList v) {
+  std::sort(v.begin(), v.end(), box_before);
+  return v;
+}
+
 }  // namespace ivtest
