@@ -17,7 +17,8 @@ ActionSelector::ActionSelector(std::shared_ptr<const Domain> domain, Options opt
     : domain_(std::move(domain)),
       options_(std::move(options)),
       rule_(make_voting_rule(options_.vote.rule, options_.vote.ties)),
-      selector_(make_point_selector(options_.select)) {
+      selector_(options_.select.custom ? options_.select.custom
+                                       : make_point_selector(options_.select)) {
   if (!domain_ || domain_->size() == 0) throw InputError("domain", "needs at least one component");
   if (options_.agenda_cap == 0) throw InputError("agenda_cap", "must be at least 1");
 }

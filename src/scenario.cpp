@@ -69,7 +69,9 @@ Point read_current(const Domain& d, const json& j, const std::string& field) {
   return p;
 }
 
-void read_options(const json& j, Options& o) {
+using Selectors = std::map<std::string, ScenarioReader::SelectorFactory, std::less<>>;
+
+void read_options(const json& j, Options& o, const Selectors& selectors) {
   if (j.contains("alternatives"))
     o.alternatives =
         parse_alternative_form(json_in::string(j["alternatives"], "alternatives"), "alternatives");
@@ -108,7 +110,10 @@ void read_options(const json& j, Options& o) {
       if (b < 1 || b > 1000000000) throw InputError("select.budget", "must be in [1, 1e9]");
       o.select.budget = static_cast<int>(b);
     }
-    make_point_selector(o.select, "select");  // an unknown method names its field
+    if (auto it = selectors.find(o.select.method); it != selectors.end())
+      o.select.custom = it->second(o.select, "select");
+    else
+      make_point_selector(o.select, "select");  // an unknown method names its field
   }
 }
 
@@ -140,6 +145,10 @@ ScenarioReader::ScenarioReader() {
 
 void ScenarioReader::add_restriction_kind(std::string key, RestrictionParser parser) {
   kinds_[std::move(key)] = std::move(parser);
+}
+
+void ScenarioReader::add_point_selector(std::string method, SelectorFactory factory) {
+  selectors_[std::move(method)] = std::move(factory);
 }
 
 RestrictionPtr ScenarioReader::read_restriction(const std::shared_ptr<const Domain>& d,
@@ -174,7 +183,7 @@ Scenario ScenarioReader::read(const json& j) const {
   s.domain = read_domain(j["domain"], "domain");
   const Domain& d = *s.domain;
   if (j.contains("method")) s.options = preset(json_in::string(j["method"], "method"), "method");
-  read_options(j, s.options);
+  read_options(j, s.options, selectors_);
   if (j.contains("current")) s.current = read_current(d, j["current"], "current");
 
   if (!j.contains("behaviors")) throw InputError("behaviors", "is required");

@@ -25,8 +25,13 @@ struct SelectionContext {
   const PreferenceOptions& preference;
 };
 
+class PointSelector;
+
 struct SelectOptions {
   std::string method = "median";
+  // A selector made elsewhere (a solver's, e.g. intervote::nlopt's consensus): used instead of
+  // `method` when set.
+  std::shared_ptr<const PointSelector> custom;
   // normal-current: standard deviation as a fraction of each component's width.
   double sigma = 0.1;
   // Draws allowed to rejection sampling before the documented fallback.

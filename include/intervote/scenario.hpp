@@ -33,8 +33,13 @@ class ScenarioReader {
       const std::shared_ptr<const Domain>& domain, const nlohmann::json& spec, bool keep,
       const std::string& field)>;
 
+  // Builds a point selector named in "select.method" that the core does not know.
+  using SelectorFactory = std::function<std::shared_ptr<const PointSelector>(
+      const SelectOptions& options, const std::string& field)>;
+
   ScenarioReader();
   void add_restriction_kind(std::string key, RestrictionParser parser);
+  void add_point_selector(std::string method, SelectorFactory factory);
 
   // Throws InputError naming the offending field.
   Scenario read(const nlohmann::json& j) const;
@@ -44,6 +49,7 @@ class ScenarioReader {
   RestrictionPtr read_restriction(const std::shared_ptr<const Domain>& d, const nlohmann::json& j,
                                   const std::string& field) const;
   std::map<std::string, RestrictionParser, std::less<>> kinds_;
+  std::map<std::string, SelectorFactory, std::less<>> selectors_;
 };
 
 // Reads {"rule", "ties", "tiebreak", "seed"} over `base` (the keys not given keep its values).
