@@ -18,9 +18,11 @@ add_library(intervote_core
   paved_region.cpp
   propose.cpp
   random.cpp
+  restriction.cpp
   scenario.cpp
   tie_break.cpp
   voting_rule.cpp
+  selectors/chebyshev.cpp
   selectors/closest_current.cpp
   selectors/make_point_selector.cpp
   selectors/median.cpp

@@ -184,7 +184,8 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
 
   // 6. select a point inside the exact winning region
   const AgendaItem& w = out.agenda[*out.winner];
-  const SelectionContext ctx{*w.region, w.hull, w.behavior, proposed.preferred, current, pref};
+  const SelectionContext ctx{*w.region, w.hull, w.behavior, proposed.preferred,
+                             current,   pref,   behaviors};
   out.action = selector_->select(ctx, rng);
   return out;
 }

@@ -1,5 +1,8 @@
 #include "intervote/box_restriction.hpp"
 
+#include <cmath>
+#include <limits>
+
 #include "intervote/error.hpp"
 
 namespace intervote {
@@ -38,6 +41,28 @@ Verdict BoxRestriction::classify(const Box& b) const {
   // F is the complement of R: b lies in cl(F) when R does not cut it, misses F inside R.
   if (!cuts(d, b, box_)) return Verdict::inside;
   return inside(d, b, box_) ? Verdict::outside : Verdict::boundary;
+}
+
+double BoxRestriction::clearance(const Domain& d, const Point& x) const {
+  if (!admits(x)) return 0.0;
+  if (mode_ == Mode::forbid) {
+    // The distance from x to the box R.
+    double s = 0;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      const double t =
+          contains(d[i], box_[i], x[i]) ? 0.0 : distance(d[i], x[i], nearest(d[i], box_[i], x[i]));
+      s += (t / d[i].width()) * (t / d[i].width());
+    }
+    return std::sqrt(s);
+  }
+  // Keep K: the distance from x to K's complement, through the nearest face of K.
+  double m = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (d[i].circular && box_[i] == whole(d[i])) continue;
+    const double t = std::min(distance(d[i], x[i], box_[i].lo), distance(d[i], x[i], box_[i].hi));
+    m = std::min(m, t / d[i].width());
+  }
+  return m;
 }
 
 bool BoxRestriction::admits(const Point& x) const {

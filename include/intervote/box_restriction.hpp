@@ -31,6 +31,7 @@ class BoxRestriction final : public Restriction {
   RegionPtr apply(const RegionPtr& region) const override;
   bool admits(const Point& x) const override;
   Verdict classify(const Box& b) const override;
+  double clearance(const Domain& d, const Point& x) const override;
 
  private:
   std::shared_ptr<const Domain> domain_;

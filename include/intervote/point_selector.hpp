@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "intervote/alternative.hpp"
+#include "intervote/behavior.hpp"
 #include "intervote/measure.hpp"
 #include "intervote/region.hpp"
 
@@ -23,6 +24,7 @@ struct SelectionContext {
   const std::vector<std::vector<Alternative>>& proposals;
   const std::optional<Point>& current;  // the current action, if known
   const PreferenceOptions& preference;
+  const std::vector<Behavior>& behaviors;  // with their restrictions
 };
 
 class PointSelector;
@@ -47,7 +49,8 @@ class PointSelector {
   virtual std::optional<Point> select(const SelectionContext& ctx, Rng& rng) const = 0;
 };
 
-// median | uniform | normal-current | closest-current | proposer; throws InputError on `field`.
+// median | uniform | normal-current | closest-current | proposer | chebyshev; throws InputError
+// on `field`.
 std::unique_ptr<PointSelector> make_point_selector(const SelectOptions& o,
                                                    const std::string& field = "select");
 // The names make_point_selector knows.

@@ -48,4 +48,18 @@ class ProposerSelector final : public PointSelector {
   std::optional<Point> select(const SelectionContext& ctx, Rng& rng) const override;
 };
 
+// The deepest point: the candidate of the region farthest (in normalized distance) from every
+// forbidden set of every behaviour's restrictions. Candidates are a grid of `grid` points per
+// component over each cell of the region, plus each cell's centre, kept when inside the region;
+// equal clearances go to the first candidate. Without restrictions, the median.
+class ChebyshevSelector final : public PointSelector {
+ public:
+  explicit ChebyshevSelector(int grid = 9) : grid_(grid) {}
+  std::string_view name() const override { return "chebyshev"; }
+  std::optional<Point> select(const SelectionContext& ctx, Rng& rng) const override;
+
+ private:
+  int grid_;
+};
+
 }  // namespace intervote

@@ -32,6 +32,11 @@ class Restriction : public std::enable_shared_from_this<Restriction> {
   virtual bool admits(const Point& x) const = 0;
   // Where box b lies relative to cl(F) (a certified answer or boundary).
   virtual Verdict classify(const Box& b) const = 0;
+  // How far x is from the forbidden set (the complement of F), in normalized distance (each
+  // component divided by its width, geodesic on circles); 0 when x is not admitted. The default
+  // probes the 2n axis directions from x with admits() (to 1/1024 of a width), an upper estimate
+  // of the Euclidean distance; kinds with geometry override it exactly.
+  virtual double clearance(const Domain& d, const Point& x) const;
   // How finely a region under this restriction is paved when no exact algebra applies (a
   // paving under several restrictions takes the finest tolerance and the largest budgets).
   virtual PavingOptions paving() const { return {}; }

@@ -6,7 +6,7 @@
 namespace intervote {
 
 std::vector<std::string_view> point_selector_names() {
-  return {"median", "uniform", "normal-current", "closest-current", "proposer"};
+  return {"median", "uniform", "normal-current", "closest-current", "proposer", "chebyshev"};
 }
 
 std::unique_ptr<PointSelector> make_point_selector(const SelectOptions& o,
@@ -20,6 +20,7 @@ std::unique_ptr<PointSelector> make_point_selector(const SelectOptions& o,
   if (m == "normal-current") return std::make_unique<NormalCurrentSelector>(o.sigma, o.budget);
   if (m == "closest-current") return std::make_unique<ClosestCurrentSelector>();
   if (m == "proposer") return std::make_unique<ProposerSelector>();
+  if (m == "chebyshev") return std::make_unique<ChebyshevSelector>();
   std::string known;
   for (auto n : point_selector_names())
     known += (known.empty() ? "" : ", ") + std::string(n);

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "intervote/box_region.hpp"
+#include "intervote/box_restriction.hpp"
 #include "intervote/error.hpp"
 #include "intervote/point_selectors.hpp"
 #include "intervote/random.hpp"
@@ -40,6 +41,7 @@ struct Fixture {
   std::vector<std::vector<Alternative>> proposals;
   std::optional<Point> current;
   PreferenceOptions preference;
+  std::vector<intervote::Behavior> behaviors;
 
   Fixture(std::shared_ptr<const Domain> d, std::vector<Box> boxes,
           std::optional<Point> cur = std::nullopt, std::vector<Alternative> own = {})
@@ -49,7 +51,7 @@ struct Fixture {
         current(std::move(cur)) {}
 
   std::optional<Point> select(const intervote::PointSelector& s, std::uint64_t seed = 1) const {
-    const SelectionContext ctx{region, hull, 0, proposals, current, preference};
+    const SelectionContext ctx{region, hull, 0, proposals, current, preference, behaviors};
     Rng rng(seed);
     return s.select(ctx, rng);
   }
@@ -291,3 +293,73 @@ TEST(MakePointSelector, NamesAndErrors) {
 }
 
 }  // namespace
+
+// ---- chebyshev ----------------------------------------------------------------------------------
+
+namespace {
+
+std::shared_ptr<const Domain> square10() {
+  return std::make_shared<const Domain>(
+      std::vector<intervote::Component>{{"x", 0, 10, false}, {"y", 0, 10, false}});
+}
+
+intervote::RestrictionPtr forbid(const std::shared_ptr<const Domain>& d, Box b) {
+  return std::make_shared<intervote::BoxRestriction>(d, std::move(b),
+                                                     intervote::BoxRestriction::Mode::forbid);
+}
+
+// Forbids x0 > 7, known only through admits(): the default clearance probes it.
+class RightWall final : public intervote::Restriction {
+ public:
+  std::string_view kind() const override { return "wall"; }
+  intervote::RegionPtr apply(const intervote::RegionPtr& r) const override { return r; }
+  bool admits(const Point& x) const override { return x[0] <= 7; }
+  intervote::Verdict classify(const Box&) const override { return intervote::Verdict::boundary; }
+};
+
+}  // namespace
+
+TEST(ChebyshevSelector, MidwayBetweenTwoForbiddenStrips) {
+  const auto d = square10();
+  // The region left between forbidden [0,4] and [9,10] along x is [4,9] x [0,10]: the deepest
+  // points are x = 6.5, 2.5 from each strip (0.25 of the width); the centre comes first.
+  Fixture f(d, {{{4, 9}, {0, 10}}});
+  f.behaviors = {{"L", {}, {forbid(d, {{0, 4}, {0, 10}})}},
+                 {"R", {}, {forbid(d, {{9, 10}, {0, 10}})}}};
+  const auto p = f.select(intervote::ChebyshevSelector{});
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(*p, (Point{6.5, 5}));
+}
+
+TEST(ChebyshevSelector, AwayFromACornerObstacle) {
+  const auto d = square10();
+  // Forbid [0,5] x [0,5]; the region is the L-shaped rest. Over the grid of each of its two
+  // boxes, the farthest candidate from the obstacle is the opposite corner (10, 10):
+  // sqrt(0.5^2 + 0.5^2) away.
+  Fixture f(d, {{{5, 10}, {0, 10}}, {{0, 5}, {5, 10}}});
+  f.behaviors = {{"O", {}, {forbid(d, {{0, 5}, {0, 5}})}}};
+  const auto p = f.select(intervote::ChebyshevSelector{});
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(*p, (Point{10, 10}));
+  EXPECT_NEAR(f.behaviors[0].restrictions[0]->clearance(*d, *p), std::sqrt(0.5), 1e-12);
+}
+
+TEST(ChebyshevSelector, KeepBoxClearanceIsTheDistanceToItsNearestFace) {
+  const auto d = square10();
+  const intervote::BoxRestriction keep(d, {{2, 8}, {3, 8}}, intervote::BoxRestriction::Mode::keep);
+  EXPECT_DOUBLE_EQ(keep.clearance(*d, {5, 5}), 0.2);  // 2 from y = 3
+  EXPECT_DOUBLE_EQ(keep.clearance(*d, {1, 5}), 0.0);  // not admitted
+}
+
+TEST(ChebyshevSelector, DefaultClearanceProbesAdmits) {
+  const auto d = square10();
+  // From x0 = 5 the wall at 7 is 0.2 widths away; the other directions reach the domain edge.
+  EXPECT_NEAR(RightWall{}.clearance(*d, {5, 5}), 0.2, 2e-3);
+  EXPECT_EQ(RightWall{}.clearance(*d, {8, 5}), 0.0);
+}
+
+TEST(ChebyshevSelector, WithoutRestrictionsItIsTheMedian) {
+  const auto d = square10();
+  Fixture f(d, {{{2, 4}, {0, 10}}});
+  EXPECT_EQ(*f.select(intervote::ChebyshevSelector{}), (Point{3, 5}));
+}
