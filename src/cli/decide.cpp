@@ -6,6 +6,7 @@
 #include "input.hpp"
 #include "intervote/action_selector.hpp"
 #include "intervote/scenario.hpp"
+#include "reader.hpp"
 
 namespace intervote::cli {
 
@@ -19,7 +20,7 @@ Command add_decide(CLI::App& app) {
   sub->add_option("FILE", *file, "scenario JSON file, or - for standard input")->required();
   sub->add_flag("--pretty", *pretty, "indent the JSON output");
   return {sub, [file, pretty] {
-            const Scenario s = ScenarioReader{}.parse(read_input(*file));
+            const Scenario s = make_reader().parse(read_input(*file));
             const ActionSelector selector(s.domain, s.options);
             const Decision d = selector.decide(s.behaviors, s.current);
             std::cout << to_json(s, d).dump(*pretty ? 2 : -1) << '\n';
