@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "intervote/connected.hpp"
 #include "intervote/random.hpp"
 #include "intervote/restriction.hpp"
 
@@ -35,32 +36,18 @@ double BoxRegion::measure() const {
 
 RegionList BoxRegion::pieces() const {
   if (boxes_.size() == 1) return cells();
-  // Closed boxes that share a point belong to one connected piece (union-find).
-  const std::size_t n = boxes_.size();
-  std::vector<std::size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), std::size_t{0});
-  auto root = [&](std::size_t i) {
-    while (parent[i] != i)
-      i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j)
-      if (intersects(domain(), boxes_[i], boxes_[j])) parent[root(j)] = root(i);
-  std::vector<BoxList> groups;
-  std::vector<std::size_t> group_of(n, n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t r = root(i);
-    if (group_of[r] == n) {
-      group_of[r] = groups.size();
-      groups.emplace_back();
-    }
-    groups[group_of[r]].push_back(boxes_[i]);
-  }
+  // Closed boxes that share a point belong to one connected piece.
+  const auto groups = connected_groups(boxes_.size(), [&](std::size_t i, std::size_t j) {
+    return intersects(domain(), boxes_[i], boxes_[j]);
+  });
   RegionList out;
   out.reserve(groups.size());
-  for (auto& g : groups)
-    out.push_back(std::make_shared<BoxRegion>(domain_ptr(), std::move(g)));
+  for (const auto& g : groups) {
+    BoxList boxes;
+    for (std::size_t i : g)
+      boxes.push_back(boxes_[i]);
+    out.push_back(std::make_shared<BoxRegion>(domain_ptr(), std::move(boxes)));
+  }
   std::stable_sort(out.begin(), out.end(), [](const RegionPtr& a, const RegionPtr& b) {
     return canonical_less(a->hull(), b->hull());
   });

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "intervote/box_restriction.hpp"
+#include "intervote/connected.hpp"
 #include "intervote/error.hpp"
 #include "intervote/random.hpp"
 
@@ -116,26 +117,13 @@ void PavedRegion::pave(std::vector<Box> start) {
 void PavedRegion::split_into_pieces() {
   // Cells whose closed boxes share a point are one piece (as for a union of boxes).
   const Domain& d = domain();
-  const std::size_t n = cells_.size();
-  std::vector<std::size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), std::size_t{0});
-  auto root = [&](std::size_t i) {
-    while (parent[i] != i)
-      i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j)
-      if (intersects(d, cells_[i].box, cells_[j].box)) parent[root(j)] = root(i);
   std::vector<std::vector<Cell>> groups;
-  std::vector<std::size_t> group_of(n, n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t r = root(i);
-    if (group_of[r] == n) {
-      group_of[r] = groups.size();
-      groups.emplace_back();
-    }
-    groups[group_of[r]].push_back(cells_[i]);
+  for (const auto& g : connected_groups(cells_.size(), [&](std::size_t i, std::size_t j) {
+         return intersects(d, cells_[i].box, cells_[j].box);
+       })) {
+    groups.emplace_back();
+    for (std::size_t i : g)
+      groups.back().push_back(cells_[i]);
   }
   // A piece without a proved cell needs a witness point, or stays undecided.
   std::vector<std::vector<Cell>> kept;
