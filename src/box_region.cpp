@@ -1,7 +1,6 @@
 #include "intervote/box_region.hpp"
 
 #include <algorithm>
-#include <numeric>
 
 #include "intervote/connected.hpp"
 #include "intervote/random.hpp"

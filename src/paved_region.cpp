@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <deque>
-#include <numeric>
 
 #include "intervote/box_restriction.hpp"
 #include "intervote/connected.hpp"
