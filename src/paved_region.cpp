@@ -20,6 +20,7 @@ PavingOptions merged(PavingOptions o, const std::vector<RestrictionPtr>& rs) {
     o.max_cells = std::max(o.max_cells, p.max_cells);
     o.witness_budget = std::max(o.witness_budget, p.witness_budget);
     o.keep_undecided = o.keep_undecided && p.keep_undecided;
+    if (!o.witness) o.witness = p.witness;
   }
   return o;
 }
@@ -139,6 +140,12 @@ void PavedRegion::split_into_pieces() {
         for (std::size_t i = 0; i < d.size(); ++i)
           p[i] = wrap(d[i], rng.uniform(b[i].lo, b[i].lo + width(d[i], b[i])));
       found = contains(p);
+    }
+    // Then the solver's search, on the boundary cells in canonical order (a few at most).
+    for (std::size_t k = 0;
+         !found && options_.witness && k < std::min<std::size_t>(cells.size(), 8); ++k) {
+      const auto p = options_.witness(d, cells[k].box, constraints_, rng);
+      found = p && contains(*p);
     }
     if (!found) {
       ++undecided_;

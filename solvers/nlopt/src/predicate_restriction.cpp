@@ -1,4 +1,5 @@
 #include "intervote/nlopt/predicate_restriction.hpp"
+#include "intervote/nlopt/witness.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -77,6 +78,14 @@ PredicateRestriction::PredicateRestriction(Passkey, std::shared_ptr<const Domain
 
 RegionPtr PredicateRestriction::apply(const RegionPtr& region) const {
   return region->constrain(shared_from_this());
+}
+
+PavingOptions PredicateRestriction::paving() const {
+  PavingOptions o;
+  o.witness = [](const Domain& d, const Box& b, std::span<const RestrictionPtr> rs, Rng& rng) {
+    return find_witness(d, b, rs, rng);
+  };
+  return o;
 }
 
 double PredicateRestriction::g(std::span<const double> x) const {

@@ -108,6 +108,8 @@ class PredicateRestriction final : public Restriction {
   RegionPtr apply(const RegionPtr& region) const override;
   bool admits(const Point& x) const override;
   Verdict classify(const Box& b) const override;
+  // The core's paving, with find_witness (NLopt) to decide pieces no cell centre lies in.
+  PavingOptions paving() const override;
 
   // g with the mode folded in (the predicate's g to keep, -g to forbid): x is admitted exactly
   // when g(x) <= 0. NaN where undefined. x holds one value per component.
