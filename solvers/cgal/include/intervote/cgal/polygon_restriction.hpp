@@ -1,0 +1,58 @@
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "intervote/cgal/plane.hpp"
+#include "intervote/cgal/plane_set.hpp"
+#include "intervote/restriction.hpp"
+
+namespace intervote::cgal {
+
+// Keep a polygon (F = the polygon) or forbid one (R = the polygon) over two named components;
+// the other components are unrestricted. The polygon is simple, optionally with holes (its set
+// is the outer polygon minus the holes' interiors). Coordinates on a circular component may
+// reach past [min, max] (a heading from -10 to 10): the polygon is mapped onto the circle by
+// cutting it at the seam (its copies shifted by whole periods, intersected with the band).
+//
+// apply() is exact on BoxRegion and on PolygonRegion over the same two components; any other
+// region is handed to its constrain() (the core's paving, certified by classify()).
+class PolygonRestriction final : public Restriction {
+ public:
+  enum class Mode { keep, forbid };
+  using Vertex = std::array<double, 2>;  // {x, y}: values of over[0] and over[1]
+  using Ring = std::vector<Vertex>;
+
+  // Throws InputError naming the field: `field.over[k]` (unknown component), `field.over` (one
+  // component twice), `field.points[k]` / `field.holes[h][k]` (a non-finite or repeated
+  // vertex), `field.points` / `field.holes[h]` (fewer than 3 vertices, zero area,
+  // self-intersecting, or spanning more than 64 periods of a circular component).
+  PolygonRestriction(std::shared_ptr<const Domain> domain, const std::array<std::string, 2>& over,
+                     const Ring& outer, const std::vector<Ring>& holes, Mode mode,
+                     const std::string& field = "polygon");
+
+  Mode mode() const { return mode_; }
+  const Plane& plane() const { return plane_; }
+  // The polygon on the band of the plane (cut at the seams): F for keep, R for forbid.
+  const PlaneSet& set() const { return *band_; }
+
+  std::string_view kind() const override { return "polygon"; }
+  RegionPtr apply(const RegionPtr& region) const override;
+  bool admits(const Point& x) const override;
+  Verdict classify(const Box& b) const override;
+  // Exact up to rounding: the normalized distance from x to the polygon's boundary (keep) or to
+  // the polygon (forbid), geodesic on circles; 0 when x is not admitted.
+  double clearance(const Domain& d, const Point& x) const override;
+
+ private:
+  std::shared_ptr<const Domain> domain_;
+  Plane plane_;
+  Mode mode_;
+  std::shared_ptr<const PlaneSet> band_;
+  // The band set and its copies one period away: a point on a seam sees both sides of it.
+  std::shared_ptr<const PlaneSet> extended_;
+};
+
+}  // namespace intervote::cgal
