@@ -67,13 +67,16 @@ double BoxRestriction::clearance(const Domain& d, const Point& x) const {
 
 bool BoxRestriction::admits(const Point& x) const {
   if (mode_ == Mode::keep) return contains(*domain_, box_, x);
-  // x ∈ cl(F) = the complement of R's interior.
+  // x ∈ cl(F) = the complement of R's interior, interior relative to the domain: a bound of R
+  // on or past the domain's edge is no boundary (as for the regions, which never reach past it).
   for (std::size_t i = 0; i < domain_->size(); ++i) {
     const Component& c = (*domain_)[i];
     const Interval& r = box_[i];
     if (r.degenerate()) return true;
     if (!c.circular) {
-      if (!(r.lo < x[i] && x[i] < r.hi)) return true;
+      const bool above = r.lo < x[i] || (r.lo <= c.min && r.lo <= x[i]);
+      const bool below = x[i] < r.hi || (r.hi >= c.max && x[i] <= r.hi);
+      if (!(above && below)) return true;
       continue;
     }
     if (r == whole(c)) continue;  // the whole circle: interior everywhere

@@ -1,6 +1,7 @@
 #include "intervote/paved_region.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 
 #include "intervote/box_restriction.hpp"
@@ -25,9 +26,30 @@ PavingOptions merged(PavingOptions o, const std::vector<RestrictionPtr>& rs) {
   return o;
 }
 
+// Where v is cut: the coarsest point of the component's dyadic grid (min + width * k / 2^j)
+// strictly inside v, the midpoint when both ends are on the grid. Pavings of one domain then
+// share their cell faces, and a restriction whose bounds are grid points at the tolerance's
+// level or coarser is paved with cells that end exactly on them.
+double split_point(const Component& c, const Interval& v) {
+  const double w = c.width();
+  const double lo = v.lo, hi = v.lo + width(c, v);  // an arc unrolled past the seam
+  const double u = (lo - c.min) / w;
+  for (int j = 0; j <= 60; ++j) {
+    const double n = std::ldexp(1.0, j);
+    // The first grid point above lo (u * n is rounded: try one below too).
+    for (double k = std::floor(u * n); k <= std::floor(u * n) + 1; ++k) {
+      const double p = c.min + w * std::ldexp(k, -j);
+      if (!(p > lo)) continue;
+      if (!(p < hi)) break;
+      return c.circular && p >= c.max ? c.min + w * std::ldexp(k - n, -j) : p;
+    }
+  }
+  return midpoint(c, v);
+}
+
 // The two halves of v along its component (along the arc on a circle).
 std::pair<Interval, Interval> halves(const Component& c, const Interval& v) {
-  const double m = midpoint(c, v);
+  const double m = split_point(c, v);
   if (!c.circular) return {{v.lo, m}, {m, v.hi}};
   return {{v.lo, m == c.min ? c.max : m}, {m, v.hi}};
 }
@@ -78,6 +100,61 @@ Verdict PavedRegion::judge(const Box& b) const {
   return all_inside ? Verdict::inside : Verdict::boundary;
 }
 
+Verdict PavedRegion::snap_to_face(Box& b) const {
+  // A boundary cell whose set lies on one of its faces (a restriction's bound on the cell's
+  // edge: the set only touches the cell) becomes that face, so that the hull does not grow by
+  // a cell. Certified for the set's points with double coordinates: the rest of the cell,
+  // from the next double on, is proved outside.
+  const Domain& d = domain();
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const Interval v = b[i];
+    if (!(v.lo < v.hi)) continue;  // degenerate, or an arc through the seam
+    b[i] = {std::nextafter(v.lo, v.hi), v.hi};
+    if (judge(b) == Verdict::outside) {
+      b[i] = {v.lo, v.lo};
+      continue;
+    }
+    b[i] = {v.lo, std::nextafter(v.hi, v.lo)};
+    // A face at the seam is stored at the circle's min (arcs start in [min, max)).
+    const double face = d[i].circular && v.hi == d[i].max ? d[i].min : v.hi;
+    b[i] = judge(b) == Verdict::outside ? Interval{face, face} : v;
+  }
+  return judge(b);
+}
+
+void PavedRegion::settle(Box b) {
+  const Verdict s = snap_to_face(b);
+  if (s != Verdict::boundary) {
+    if (s == Verdict::inside) cells_.push_back({std::move(b), true});
+    return;
+  }
+  // The set may touch the cell along several faces (the corner of a forbidden box): when the
+  // open cell is proved outside, the cell is replaced by its faces, each settled in turn (a
+  // face has one dimension less, so this ends).
+  const Domain& d = domain();
+  Box open = b;
+  bool has_inside = false;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (!(b[i].lo < b[i].hi)) continue;
+    const double lo = std::nextafter(b[i].lo, b[i].hi), hi = std::nextafter(b[i].hi, b[i].lo);
+    if (!(lo <= hi)) continue;
+    open[i] = {lo, hi};
+    has_inside = true;
+  }
+  if (!has_inside || judge(open) != Verdict::outside) {
+    cells_.push_back({std::move(b), false});
+    return;
+  }
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (!(b[i].lo < b[i].hi)) continue;
+    for (double end : {b[i].lo, d[i].circular && b[i].hi == d[i].max ? d[i].min : b[i].hi}) {
+      Box face = b;
+      face[i] = {end, end};
+      settle(std::move(face));
+    }
+  }
+}
+
 void PavedRegion::pave(std::vector<Box> start) {
   // Breadth first, so that the cell budget refines the whole region evenly.
   const Domain& d = domain();
@@ -102,7 +179,7 @@ void PavedRegion::pave(std::vector<Box> start) {
       }
     }
     if (most <= options_.tolerance || cells_.size() + todo.size() + 2 > options_.max_cells) {
-      cells_.push_back({std::move(b), false});
+      settle(std::move(b));
       continue;
     }
     const auto [left, right] = halves(d[widest], b[widest]);
@@ -189,7 +266,10 @@ bool PavedRegion::contains(const Point& x) const {
   if (!base_->contains(x)) return false;
   for (const RestrictionPtr& r : constraints_)
     if (!r->admits(x)) return false;
-  return true;
+  // In one of this region's cells: a piece holds only its own part of the set (the cells of two
+  // pieces share no point), and a dropped undecided piece holds none.
+  return std::any_of(cells_.begin(), cells_.end(),
+                     [&](const Cell& c) { return intervote::contains(domain(), c.box, x); });
 }
 
 double PavedRegion::measure() const {

@@ -13,8 +13,9 @@ namespace intervote {
 // algebra with it (nonlinear predicates, polygons over another pair of components, ...), held
 // as a paving of the base's hull. Cells are proved inside (every point belongs to the set) or
 // boundary (undecided within the tolerance); cells proved outside are dropped. The set itself is
-// exact: contains() asks the base and every restriction; only pieces, hulls and measure are
-// approximations from the paving, and the hull is an outer one (it contains the set).
+// exact: contains() asks the base and every restriction (and the cells, to tell the pieces
+// apart); only hulls and measure are approximations from the paving, and the hull is an outer
+// one (it contains the set's points).
 class PavedRegion final : public Region {
  public:
   PavedRegion(RegionPtr base, std::vector<RestrictionPtr> constraints,
@@ -54,6 +55,8 @@ class PavedRegion final : public Region {
   void pave(std::vector<Box> start);
   void split_into_pieces();
   Verdict judge(const Box& b) const;
+  Verdict snap_to_face(Box& b) const;
+  void settle(Box b);
 
   RegionPtr base_;
   std::vector<RestrictionPtr> constraints_;

@@ -244,13 +244,7 @@ TEST(CrossPath, RegionsPiecesAndMeasureAgree) {
     for (int k = 0; k < 40; ++k) {
       const Point p = k < 20 ? point_in(g, d, proposal, c.grid) : random_point(g, d, c.grid);
       ASSERT_EQ(a->contains(p), b->contains(p)) << "at " << describe(p);
-      // A box restriction holds an unnamed component as the domain's range, so a point on
-      // the domain's edge there is on its boundary; a polygon leaves that component free.
-      bool edge = false;
-      for (std::size_t q = 0; q < d.size(); ++q)
-        edge = edge ||
-               (q != c.i && q != c.j && !d[q].circular && (p[q] == d[q].min || p[q] == d[q].max));
-      for (std::size_t r = 0; r < boxes.size() && !edge; ++r)
+      for (std::size_t r = 0; r < boxes.size(); ++r)
         ASSERT_EQ(boxes[r]->admits(p), polys[r]->admits(p))
             << "restriction " << r << " at " << describe(p);
     }

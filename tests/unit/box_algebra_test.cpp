@@ -425,6 +425,24 @@ TEST(Admits, ForbiddenWholeCircleHasNoBoundaryOnTheCircle) {
   EXPECT_TRUE(r->admits({2, 0}));
 }
 
+TEST(Admits, ForbiddenBoundOnTheDomainEdgeIsNoBoundary) {
+  // x in [1,2] forbidden for every y: the unnamed linear component, and a bound at or past the
+  // domain's edge, are interior too: (1.5, y) with y on the square's edge is not admitted, as
+  // BoxRegion removes it (the region agrees below).
+  auto r = BoxRestriction::from_bounds(kSquare, {{"x", {1, 2}}}, Mode::forbid);
+  EXPECT_FALSE(r->admits({1.5, 0}));
+  EXPECT_FALSE(r->admits({1.5, 10}));
+  EXPECT_TRUE(r->admits({1, 0}));
+  auto past = BoxRestriction::from_bounds(kSquare, {{"x", {-1, 2}}, {"y", {8, 12}}}, Mode::forbid);
+  EXPECT_FALSE(past->admits({0, 10}));
+  EXPECT_FALSE(past->admits({1, 9}));
+  EXPECT_TRUE(past->admits({2, 10}));
+  EXPECT_TRUE(past->admits({0, 8}));
+  const RegionPtr cut = past->apply(std::make_shared<BoxRegion>(kSquare, Box{{0, 10}, {0, 10}}));
+  for (const Point& p : {Point{0, 10}, Point{1, 9}, Point{2, 10}, Point{0, 8}, Point{3, 9}})
+    EXPECT_EQ(cut->contains(p), past->admits(p)) << p[0] << ", " << p[1];
+}
+
 TEST(Admits, KeepIncludesTheBoundary) {
   auto k = BoxRestriction::from_bounds(kMotion, {{"speed", {0, 2.5}}}, Mode::keep);
   EXPECT_TRUE(k->admits({2.5, 100}));

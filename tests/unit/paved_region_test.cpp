@@ -104,11 +104,19 @@ TEST(PavedRegion, ForbiddingTheMiddleSplitsTheDiscInTwo) {
   r = BoxRestriction(d, Box{{-0.25, 0.25}, {-2, 2}}, BoxRestriction::Mode::forbid).apply(r);
   const auto pieces = r->pieces();
   ASSERT_EQ(pieces.size(), 2u);
-  // Canonical order: the left half first; each lies on its side of the forbidden strip.
-  EXPECT_LE(pieces[0]->hull()[0].hi, -0.25 + 1e-12);
-  EXPECT_GE(pieces[1]->hull()[0].lo, 0.25 - 1e-12);
+  // Canonical order: the left half first; each lies on its side of the forbidden strip. The
+  // strip's sides are points of the domain's dyadic grid (-2 + 4 * 7/16): cells end on them, so
+  // the hulls are exact there; the disc's sides +-1 are met in one point each, a cell's face.
+  EXPECT_EQ(pieces[0]->hull()[0], (Interval{-1, -0.25}));
+  EXPECT_EQ(pieces[1]->hull()[0], (Interval{0.25, 1}));
   EXPECT_FALSE(r->contains({0.0, 0.0}));
   EXPECT_TRUE(r->contains({0.5, 0.0}));
+  // A piece holds its own part of the set only: its nearest point to a point of the other
+  // piece is on its own side.
+  EXPECT_FALSE(pieces[0]->contains({0.5, 0.0}));
+  EXPECT_TRUE(pieces[1]->contains({0.5, 0.0}));
+  EXPECT_EQ(pieces[0]->nearest({0.5, 0.0}), (Point{-0.25, 0.0}));
+  EXPECT_EQ(pieces[1]->nearest({0.5, 0.0}), (Point{0.5, 0.0}));
 }
 
 TEST(PavedRegion, ADiscOutsideTheDomainIsProvedEmpty) {
