@@ -78,13 +78,15 @@ PavedRegion::PavedRegion(RegionPtr base, std::vector<RestrictionPtr> constraints
 }
 
 PavedRegion::PavedRegion(Slice, RegionPtr base, std::vector<RestrictionPtr> constraints,
-                         std::vector<Cell> cells, const PavingOptions& options, bool undecided)
+                         std::vector<Cell> cells, const PavingOptions& options, bool undecided,
+                         std::optional<Point> witness)
     : Region(base->domain_ptr()),
       base_(std::move(base)),
       constraints_(std::move(constraints)),
       cells_(std::move(cells)),
       piece_end_{cells_.size()},
       piece_undecided_{undecided},
+      piece_witness_{std::move(witness)},
       options_(options),
       undecided_(undecided ? 1 : 0) {}
 
@@ -205,10 +207,12 @@ void PavedRegion::split_into_pieces() {
   // A piece without a proved cell needs a witness point, or stays undecided.
   std::vector<std::vector<Cell>> kept;
   std::vector<bool> kept_undecided;
+  std::vector<std::optional<Point>> kept_witness;
   undecided_ = 0;
   for (std::size_t g = 0; g < groups.size(); ++g) {
     auto& cells = groups[g];
     bool found = std::any_of(cells.begin(), cells.end(), [](const Cell& c) { return c.proved; });
+    std::optional<Point> witness;
     Rng rng(0x5eed0000ULL + g);  // deterministic: the same paving tries the same points
     for (int t = 0; !found && t < options_.witness_budget; ++t) {
       const Box& b = cells[static_cast<std::size_t>(t) % cells.size()].box;
@@ -217,12 +221,14 @@ void PavedRegion::split_into_pieces() {
         for (std::size_t i = 0; i < d.size(); ++i)
           p[i] = wrap(d[i], rng.uniform(b[i].lo, b[i].lo + width(d[i], b[i])));
       found = contains(p);
+      if (found) witness = std::move(p);
     }
     // Then the solver's search, on the boundary cells in canonical order (a few at most).
     for (std::size_t k = 0;
          !found && options_.witness && k < std::min<std::size_t>(cells.size(), 8); ++k) {
-      const auto p = options_.witness(d, cells[k].box, constraints_, rng);
+      auto p = options_.witness(d, cells[k].box, constraints_, rng);
       found = p && contains(*p);
+      if (found) witness = std::move(p);
     }
     if (!found) {
       ++undecided_;
@@ -232,6 +238,7 @@ void PavedRegion::split_into_pieces() {
               [](const Cell& a, const Cell& b) { return canonical_less(a.box, b.box); });
     kept.push_back(std::move(cells));
     kept_undecided.push_back(!found);
+    kept_witness.push_back(std::move(witness));
   }
   // Pieces in canonical order of their hulls.
   std::vector<std::pair<Box, std::size_t>> order;
@@ -246,11 +253,13 @@ void PavedRegion::split_into_pieces() {
   cells_.clear();
   piece_end_.clear();
   piece_undecided_.clear();
+  piece_witness_.clear();
   for (const auto& [h, k] : order) {
     for (Cell& c : kept[k])
       cells_.push_back(std::move(c));
     piece_end_.push_back(cells_.size());
     piece_undecided_.push_back(kept_undecided[k]);
+    piece_witness_.push_back(std::move(kept_witness[k]));
   }
 }
 
@@ -289,8 +298,9 @@ RegionList PavedRegion::pieces() const {
     const std::size_t end = piece_end_[k];
     std::vector<Cell> cells(cells_.begin() + static_cast<std::ptrdiff_t>(begin),
                             cells_.begin() + static_cast<std::ptrdiff_t>(end));
-    out.push_back(std::shared_ptr<const PavedRegion>(new PavedRegion(
-        Slice{}, base_, constraints_, std::move(cells), options_, piece_undecided_[k])));
+    out.push_back(std::shared_ptr<const PavedRegion>(
+        new PavedRegion(Slice{}, base_, constraints_, std::move(cells), options_,
+                        piece_undecided_[k], piece_witness_[k])));
     begin = end;
   }
   return out;
@@ -300,7 +310,7 @@ RegionList PavedRegion::cells() const {
   RegionList out;
   for (const Cell& c : cells_)
     out.push_back(std::shared_ptr<const PavedRegion>(
-        new PavedRegion(Slice{}, base_, constraints_, {c}, options_, false)));
+        new PavedRegion(Slice{}, base_, constraints_, {c}, options_, false, std::nullopt)));
   return out;
 }
 
@@ -325,8 +335,8 @@ RegionPtr PavedRegion::constrain(const RestrictionPtr& r) const {
   // Refine this paving rather than pave the base again.
   std::vector<RestrictionPtr> all = constraints_;
   all.push_back(r);
-  auto out = std::shared_ptr<PavedRegion>(
-      new PavedRegion(Slice{}, base_, std::move(all), {}, merged(options_, {r}), false));
+  auto out = std::shared_ptr<PavedRegion>(new PavedRegion(
+      Slice{}, base_, std::move(all), {}, merged(options_, {r}), false, std::nullopt));
   std::vector<Box> start;
   start.reserve(cells_.size());
   for (const Cell& c : cells_)
@@ -363,6 +373,9 @@ std::optional<Point> PavedRegion::sample(Rng& rng) const {
                  : wrap(d[i], rng.uniform(c.box[i].lo, c.box[i].lo + width(d[i], c.box[i])));
     if (c.proved || contains(p)) return p;
   }
+  // A piece decided by its witness alone may be too thin for rejection: its witness.
+  for (const std::optional<Point>& w : piece_witness_)
+    if (w) return *w;
   return std::nullopt;
 }
 
@@ -382,6 +395,15 @@ std::optional<Point> PavedRegion::nearest(const Point& x) const {
     const double dist = normalized_distance(d, p, x);
     if (!best || dist < best_d) {
       best = std::move(p);
+      best_d = dist;
+    }
+  }
+  // The witness points found when the pieces were decided are in the set too.
+  for (const std::optional<Point>& w : piece_witness_) {
+    if (!w) continue;
+    const double dist = normalized_distance(d, *w, x);
+    if (!best || dist < best_d) {
+      best = *w;
       best_d = dist;
     }
   }

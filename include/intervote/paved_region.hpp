@@ -51,7 +51,8 @@ class PavedRegion final : public Region {
  private:
   struct Slice {};  // tag: a piece of an existing paving, cells already judged
   PavedRegion(Slice, RegionPtr base, std::vector<RestrictionPtr> constraints,
-              std::vector<Cell> cells, const PavingOptions& options, bool undecided);
+              std::vector<Cell> cells, const PavingOptions& options, bool undecided,
+              std::optional<Point> witness);
   void pave(std::vector<Box> start);
   void split_into_pieces();
   Verdict judge(const Box& b) const;
@@ -63,6 +64,8 @@ class PavedRegion final : public Region {
   std::vector<Cell> cells_;             // grouped by piece, pieces in canonical order
   std::vector<std::size_t> piece_end_;  // cells_[piece_end_[k-1], piece_end_[k]) is piece k
   std::vector<bool> piece_undecided_;   // piece k has no proved cell and no witness
+  // The point that decided piece k when it has no proved cell (nearest() and sample() use it).
+  std::vector<std::optional<Point>> piece_witness_;
   PavingOptions options_;
   std::size_t undecided_ = 0;
 };

@@ -14,6 +14,7 @@ endif()
 
 add_library(intervote_nlopt
   src/compile.cpp
+  src/consensus.cpp
   src/enclosure.cpp
   src/evaluate.cpp
   src/expression.cpp

@@ -16,6 +16,7 @@ ScenarioReader make_reader() {
 #endif
 #ifdef INTERVOTE_HAVE_NLOPT
   nlopt::add_nlopt_restrictions(reader);
+  nlopt::add_nlopt_selectors(reader);
 #endif
   return reader;
 }

@@ -244,7 +244,13 @@ TEST(CrossPath, RegionsPiecesAndMeasureAgree) {
     for (int k = 0; k < 40; ++k) {
       const Point p = k < 20 ? point_in(g, d, proposal, c.grid) : random_point(g, d, c.grid);
       ASSERT_EQ(a->contains(p), b->contains(p)) << "at " << describe(p);
-      for (std::size_t r = 0; r < boxes.size(); ++r)
+      // On a linear component's domain edge a box restriction, like the regions, counts a
+      // forbidden box reaching the edge as interior (the point is not admitted); a polygon's
+      // admits() takes its edge there as boundary (admitted). Elsewhere they agree.
+      bool edge = false;
+      for (std::size_t q = 0; q < d.size(); ++q)
+        edge = edge || (!d[q].circular && (p[q] == d[q].min || p[q] == d[q].max));
+      for (std::size_t r = 0; r < boxes.size() && !edge; ++r)
         ASSERT_EQ(boxes[r]->admits(p), polys[r]->admits(p))
             << "restriction " << r << " at " << describe(p);
     }

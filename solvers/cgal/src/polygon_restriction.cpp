@@ -137,19 +137,44 @@ std::unique_ptr<Polygon_set_2> extended(const Plane& plane, const PlaneSet& band
 
 }  // namespace
 
+namespace {
+
+// The set of one shape: its outer ring minus its holes.
+std::unique_ptr<Polygon_set_2> shape_set(const PolygonRestriction::Ring& outer,
+                                         const std::vector<PolygonRestriction::Ring>& holes,
+                                         bool swap, const std::string& field) {
+  auto raw = std::make_unique<Polygon_set_2>(ring(outer, swap, member(field, "points")));
+  for (std::size_t h = 0; h < holes.size(); ++h)
+    raw->difference(ring(holes[h], swap, element(member(field, "holes"), h)));
+  if (raw->is_empty()) throw InputError(member(field, "holes"), "cover the whole polygon");
+  return raw;
+}
+
+}  // namespace
+
 PolygonRestriction::PolygonRestriction(std::shared_ptr<const Domain> domain,
                                        const std::array<std::string, 2>& over, const Ring& outer,
                                        const std::vector<Ring>& holes, Mode mode,
                                        const std::string& field)
     : domain_(std::move(domain)), plane_(plane_of(*domain_, over, field)), mode_(mode) {
   const bool swap = domain_->index(over[0], field) > domain_->index(over[1], field);
-  const Polygon_2 boundary = ring(outer, swap, member(field, "points"));
-  auto raw = std::make_unique<Polygon_set_2>(boundary);
-  for (std::size_t h = 0; h < holes.size(); ++h) {
-    const std::string f = element(member(field, "holes"), h);
-    raw->difference(ring(holes[h], swap, f));
-  }
-  if (raw->is_empty()) throw InputError(member(field, "holes"), "cover the whole polygon");
+  init(shape_set(outer, holes, swap, field), field);
+}
+
+PolygonRestriction::PolygonRestriction(std::shared_ptr<const Domain> domain,
+                                       const std::array<std::string, 2>& over,
+                                       const std::vector<Shape>& shapes, Mode mode,
+                                       const std::string& field)
+    : domain_(std::move(domain)), plane_(plane_of(*domain_, over, field)), mode_(mode) {
+  if (shapes.empty()) throw InputError(field, "has no polygon");
+  const bool swap = domain_->index(over[0], field) > domain_->index(over[1], field);
+  auto raw = std::make_unique<Polygon_set_2>();
+  for (std::size_t k = 0; k < shapes.size(); ++k)
+    raw->join(*shape_set(shapes[k].outer, shapes[k].holes, swap, element(field, k)));
+  init(std::move(raw), element(field, 0));
+}
+
+void PolygonRestriction::init(std::unique_ptr<Polygon_set_2> raw, const std::string& field) {
   band_ =
       std::make_shared<const PlaneSet>(on_band(plane_, std::move(raw), member(field, "points")));
   extended_ = plane_.neighbours().empty()

@@ -1,6 +1,7 @@
 #include "intervote/nlopt/scenario.hpp"
 
 #include "intervote/json_input.hpp"
+#include "intervote/nlopt/consensus.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
 
 namespace intervote::nlopt {
@@ -15,6 +16,12 @@ void add_nlopt_restrictions(ScenarioReader& reader) {
             d, text, keep ? PredicateRestriction::Mode::keep : PredicateRestriction::Mode::forbid,
             field);
       });
+}
+
+void add_nlopt_selectors(ScenarioReader& reader) {
+  reader.add_point_selector("consensus", [](const SelectOptions&, const std::string&) {
+    return std::make_shared<const ConsensusSelector>();
+  });
 }
 
 }  // namespace intervote::nlopt

@@ -33,6 +33,17 @@ class PolygonRestriction final : public Restriction {
                      const Ring& outer, const std::vector<Ring>& holes, Mode mode,
                      const std::string& field = "polygon");
 
+  // Several polygons with holes, their union kept or forbidden: e.g. a nonlinear predicate
+  // polygonised within a stated tolerance (intervote::nlopt::polygonise gives this shape).
+  // Errors name `field[k].points` / `field[k].holes[h]`; no shape at all is an error on `field`.
+  struct Shape {
+    Ring outer;
+    std::vector<Ring> holes;
+  };
+  PolygonRestriction(std::shared_ptr<const Domain> domain, const std::array<std::string, 2>& over,
+                     const std::vector<Shape>& shapes, Mode mode,
+                     const std::string& field = "polygon");
+
   Mode mode() const { return mode_; }
   const Plane& plane() const { return plane_; }
   // The polygon on the band of the plane (cut at the seams): F for keep, R for forbid.
@@ -53,6 +64,8 @@ class PolygonRestriction final : public Restriction {
   std::shared_ptr<const PlaneSet> band_;
   // The band set and its copies one period away: a point on a seam sees both sides of it.
   std::shared_ptr<const PlaneSet> extended_;
+
+  void init(std::unique_ptr<Polygon_set_2> raw, const std::string& field);
 };
 
 }  // namespace intervote::cgal

@@ -14,4 +14,8 @@ namespace intervote::nlopt {
 // heading)".
 void add_nlopt_restrictions(ScenarioReader& reader);
 
+// Registers the point selector "consensus" (ConsensusSelector): {"select": {"method":
+// "consensus"}}.
+void add_nlopt_selectors(ScenarioReader& reader);
+
 }  // namespace intervote::nlopt
