@@ -137,13 +137,15 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
       }
     }
     for (RegionPtr& part : parts) {
-      if (options_.before == BeforeVote::median) {
-        const Point m = *median_point(*part);
-        Box point(d.size());
-        for (std::size_t i = 0; i < d.size(); ++i)
-          point[i] = {m[i], m[i]};
-        part = std::make_shared<BoxRegion>(domain_, std::move(point));
-      }
+      // A piece with no point found (an undecided paved piece) stays as it is, counted in
+      // Decision::undecided; it has no median to stand for it.
+      if (options_.before == BeforeVote::median)
+        if (const std::optional<Point> m = median_point(*part)) {
+          Box point(d.size());
+          for (std::size_t i = 0; i < d.size(); ++i)
+            point[i] = {(*m)[i], (*m)[i]};
+          part = std::make_shared<BoxRegion>(domain_, std::move(point));
+        }
       out.agenda.push_back({c.behavior, c.proposal, 0, part, part->hull()});
       if (out.agenda.size() > cap)
         throw LimitError("agenda cap of " + std::to_string(cap) + " exceeded: more than " +

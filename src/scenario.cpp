@@ -238,7 +238,10 @@ ordered_json to_json(const Scenario& s, const Decision& dec) {
     ordered_json hull = ordered_json::object();
     for (std::size_t c = 0; c < d.size(); ++c)
       hull[d[c].name] = {json_number(item.hull[c].lo), json_number(item.hull[c].hi)};
-    agenda.push_back({{"id", i}, {"from", s.behaviors[item.behavior].name}, {"hull", hull}});
+    agenda.push_back({{"id", i},
+                      {"from", s.behaviors[item.behavior].name},
+                      {"hull", hull},
+                      {"kind", std::string(item.region->kind())}});
   }
   out["agenda"] = std::move(agenda);
   ordered_json ballots = ordered_json::array();

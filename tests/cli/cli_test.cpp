@@ -80,9 +80,10 @@ TEST(CliDecide, IssueExampleToTheLetter) {
   const auto j = nlohmann::json::parse(r.out);
   // GoFast: speed [1,3] x any heading, minus heading [40,80] (one arc through the seam),
   // kept to speed <= 2.5. Goal and Avoid#1 are untouched by the restrictions.
-  const nlohmann::json agenda = {{{"id", 0}, {"from", "GoFast"}, {"hull", hull(1, 2.5, 80, 40)}},
-                                 {{"id", 1}, {"from", "Goal"}, {"hull", hull(1, 1, 20, 40)}},
-                                 {{"id", 2}, {"from", "Avoid#1"}, {"hull", hull(0, 1, 120, 200)}}};
+  const nlohmann::json agenda = {
+      {{"id", 0}, {"from", "GoFast"}, {"hull", hull(1, 2.5, 80, 40)}, {"kind", "box"}},
+      {{"id", 1}, {"from", "Goal"}, {"hull", hull(1, 1, 20, 40)}, {"kind", "box"}},
+      {{"id", 2}, {"from", "Avoid#1"}, {"hull", hull(0, 1, 120, 200)}, {"kind", "box"}}};
   EXPECT_EQ(j["agenda"], agenda);
   // GoFast (speed only, hausdorff/3): 0.5/3, 2/3, 2/3 -> [[0],[1,2]].
   // Goal: item 1 is its own (0); item 2: 1/3 + 160/180; item 0: 1.5/3 + 170/180.
@@ -119,9 +120,10 @@ TEST(CliDecide, ArcThroughTheSeamSplitsInTwo) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   // [340, 20] minus [355, 5] leaves [5, 20] and [340, 355], in canonical (lo) order.
-  const nlohmann::json agenda = {{{"id", 0}, {"from", "North"}, {"hull", hull(0, 3, 5, 20)}},
-                                 {{"id", 1}, {"from", "North"}, {"hull", hull(0, 3, 340, 355)}},
-                                 {{"id", 2}, {"from", "Avoid"}, {"hull", hull(0, 1, 90, 270)}}};
+  const nlohmann::json agenda = {
+      {{"id", 0}, {"from", "North"}, {"hull", hull(0, 3, 5, 20)}, {"kind", "box"}},
+      {{"id", 1}, {"from", "North"}, {"hull", hull(0, 3, 340, 355)}, {"kind", "box"}},
+      {{"id", 2}, {"from", "Avoid"}, {"hull", hull(0, 1, 90, 270)}, {"kind", "box"}}};
   EXPECT_EQ(j["agenda"], agenda);
   // North: both pieces at geodesic Hausdorff 25/180, Avoid's at 90/180. Avoid: its own first,
   // then both pieces tied (speed 2/3 + 172.5/180 each: half the gap of a 15-degree arc).

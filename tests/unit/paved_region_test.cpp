@@ -163,6 +163,12 @@ TEST(PavedRegion, UndecidedPiecesAreKeptAndCounted) {
   EXPECT_EQ(dec.agenda.size(), 1u);
   EXPECT_EQ(dec.undecided, 1u);
   EXPECT_FALSE(dec.action.has_value());
+  // median-before has no median to put in its place: the piece stays, undecided, and counted.
+  o.before = BeforeVote::median;
+  const Decision before = ActionSelector(d, o).decide(behaviors);
+  EXPECT_EQ(before.agenda.size(), 1u);
+  EXPECT_EQ(before.undecided, 1u);
+  EXPECT_FALSE(before.action.has_value());
 }
 
 TEST(PavedRegion, DecisionWithADiscRestriction) {
