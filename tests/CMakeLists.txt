@@ -11,6 +11,8 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(cli)
+add_subdirectory(sim)
+add_subdirectory(experiment)
 if(TARGET intervote_cgal)
   add_subdirectory(cgal)
 endif()

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace intervote::sim {
+
+// One run of the experiment: an agent crossing the grid under one method at one change rate.
+// Everything but the decision times is a function of (configuration, method, rate, seed).
+struct RunResult {
+  std::string method;
+  double rate = 0;                   // percent of the obstacles that move each step
+  std::size_t run = 0;               // index of the run within (method, rate)
+  std::uint64_t seed = 0;            // derived from (experiment seed, method, rate, run)
+  bool success = false;              // reached the target within the step limit
+  std::size_t steps = 0;             // steps taken (to the target, or the step limit)
+  std::size_t locked_no_action = 0;  // the selector found no action
+  std::size_t locked_blocked = 0;    // the action would end on an obstacle or off the grid
+  double decision_us_mean = 0;       // wall time of ActionSelector::decide, microseconds
+  double decision_us_median = 0;
+  double decision_us_max = 0;
+  double agenda_mean = 0;  // agenda size (pieces voted on) per decision
+  std::size_t agenda_max = 0;
+
+  std::size_t locked() const { return locked_no_action + locked_blocked; }
+};
+
+}  // namespace intervote::sim

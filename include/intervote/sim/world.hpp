@@ -1,0 +1,58 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "intervote/sim/grid.hpp"
+
+namespace intervote {
+class Rng;
+}
+
+namespace intervote::sim {
+
+struct SimConfig;
+
+// The grid of the paper's experiment (§4.3): width × height unit patches, obstacle cells and a
+// target cell. The agent is not part of the world; the operations that must keep clear of it
+// take its cell.
+class World {
+ public:
+  // Throws InputError when a cell lies off the grid, an obstacle is given twice or sits on the
+  // target.
+  World(int width, int height, Cell target, std::vector<Cell> obstacles);
+  // config.obstacle_count() obstacles on distinct random cells, never the start or the target.
+  static World random(const SimConfig& config, Rng& rng);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  Cell target() const { return target_; }
+  bool on_grid(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_; }
+  bool on_grid(Vec2 p) const;
+  // Whether c is an obstacle (false off the grid).
+  bool obstacle(Cell c) const;
+  const std::vector<Cell>& obstacles() const { return obstacles_; }
+
+  // The environment's change (§4.3): exactly `count` distinct obstacles move, each to a distinct
+  // cell that was free before the change and is neither `agent` nor the target. Throws
+  // InputError("rate", ...) when there are fewer such cells than `count` or fewer obstacles.
+  void change(std::size_t count, Cell agent, Rng& rng);
+
+  // The obstacle cells whose centre lies within `radius` of p, row by row (y, then x) from the
+  // bottom left; with `edge`, also the cells off the grid within the radius.
+  std::vector<Cell> perceive(Vec2 p, double radius, bool edge) const;
+
+ private:
+  std::size_t index(Cell c) const { return static_cast<std::size_t>(c.y * width_ + c.x); }
+
+  int width_;
+  int height_;
+  Cell target_;
+  std::vector<Cell> obstacles_;
+  std::vector<char> occupied_;  // one flag per cell, row-major
+};
+
+// The number of obstacles that move at a change rate (percent): round(rate / 100 × obstacles).
+std::size_t moving_obstacles(double rate, std::size_t obstacles);
+
+}  // namespace intervote::sim

@@ -1,0 +1,200 @@
+#include "intervote/sim/episode.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "intervote/error.hpp"
+
+namespace intervote::sim {
+
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+// Independent generators of one run: the world, its changes and each step's decision draw from
+// their own streams, so a different decision leaves the environment's draws unchanged.
+enum Stream : std::uint64_t { kWorld = 1, kChange = 2, kDecision = 3 };
+std::uint64_t stream_seed(std::uint64_t seed, Stream stream, std::uint64_t index = 0) {
+  return splitmix64(splitmix64(seed ^ splitmix64(stream)) + index);
+}
+
+const SimConfig& checked(const SimConfig& c) {
+  validate(c);
+  return c;
+}
+
+World initial_world(const SimConfig& c, std::uint64_t seed) {
+  validate(c);
+  Rng rng(stream_seed(seed, kWorld));
+  return World::random(c, rng);
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  const std::size_t m = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m), v.end());
+  if (v.size() % 2 == 1) return v[m];
+  const double upper = v[m];
+  return (*std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m)) + upper) / 2;
+}
+
+}  // namespace
+
+std::string_view to_string(Lock l) {
+  switch (l) {
+    case Lock::none:
+      return "none";
+    case Lock::no_action:
+      return "no-action";
+    case Lock::blocked:
+      return "blocked";
+  }
+  return "?";
+}
+
+Lock try_move(const World& world, Vec2 from, double speed, double heading, Vec2& to) {
+  const Vec2 end = moved(from, speed, heading);
+  if (!world.on_grid(end) || world.obstacle(cell_of(end))) return Lock::blocked;
+  to = end;
+  return Lock::none;
+}
+
+Episode::Episode(const SimConfig& config, const Method& method, double rate, std::uint64_t seed)
+    : Episode(config, method, rate, seed, initial_world(config, seed)) {}
+
+Episode::Episode(const SimConfig& config, const Method& method, double rate, std::uint64_t seed,
+                 World world)
+    : config_(checked(config)),
+      method_(method),
+      rate_(rate),
+      seed_(seed),
+      domain_(std::make_shared<const Domain>(action_domain(config_))),
+      selector_(domain_, method_.options),
+      world_(std::move(world)),
+      change_rng_(stream_seed(seed, kChange)) {
+  require_available(method_);
+  if (world_.width() != config_.width || world_.height() != config_.height)
+    throw InputError("world", "size differs from the configuration's");
+  if (world_.target() != config_.target_cell())
+    throw InputError("world", "target differs from the configuration's");
+  const Cell start = config_.start_cell();
+  if (world_.obstacle(start)) throw InputError("world", "an obstacle on the start cell");
+  moving_ = moving_obstacles(rate, world_.obstacles().size());
+  // While the agent is away from the target, the cells an obstacle may move to number
+  // cells - obstacles - 2 (the agent's and the target).
+  const std::size_t cells =
+      static_cast<std::size_t>(config_.width) * static_cast<std::size_t>(config_.height);
+  const std::size_t n = world_.obstacles().size();
+  if (moving_ > (cells >= n + 2 ? cells - n - 2 : 0))
+    throw InputError("rate", "moves " + std::to_string(moving_) +
+                                 " obstacles a step, more than there are free cells");
+  agent_.position = centre(start);
+  agent_.speed = config_.start_speed.value_or(config_.wished_speed);
+  agent_.heading =
+      config_.start_heading.value_or(bearing(agent_.position, centre(config_.target_cell())));
+  decision_us_.reserve(config_.step_limit);
+  agenda_.reserve(config_.step_limit);
+}
+
+void Episode::place_agent(const AgentState& a) {
+  if (!world_.on_grid(a.position) || world_.obstacle(cell_of(a.position)))
+    throw InputError("agent.position", "must be a free cell of the grid");
+  if (!(a.speed >= 0 && a.speed <= config_.speed_max))
+    throw InputError("agent.speed", "must be in [0, speed_max]");
+  if (!std::isfinite(a.heading)) throw InputError("agent.heading", "must be finite");
+  agent_ = a;
+  agent_.heading = wrap((*domain_)[1], a.heading);
+  reached_ = cell_of(agent_.position) == world_.target();
+}
+
+bool Episode::done() const {
+  return reached_ || steps_ >= config_.step_limit;
+}
+
+StepRecord Episode::step() {
+  StepRecord rec;
+  rec.step = ++steps_;
+  // 1. The environment changes, then stays still while the agent perceives, decides and moves.
+  world_.change(moving_, cell_of(agent_.position), change_rng_);
+  const std::vector<Cell> perceived =
+      world_.perceive(agent_.position, config_.perception_radius, config_.edge_as_obstacles);
+  const std::vector<Behavior> behaviors =
+      make_behaviors(config_, method_, domain_, agent_, world_.target(), perceived);
+  const std::optional<Point> current = Point{agent_.speed, agent_.heading};
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const Decision d = selector_.decide(behaviors, current, stream_seed(seed_, kDecision, steps_));
+  const auto t1 = std::chrono::steady_clock::now();
+  rec.decision_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+  rec.agenda = d.agenda.size();
+  rec.perceived = perceived.size();
+  rec.action = d.action;
+  decision_us_.push_back(rec.decision_us);
+  agenda_.push_back(rec.agenda);
+
+  // 2. The move, unless the step is locked.
+  if (!d.action) {
+    rec.lock = Lock::no_action;
+    ++locked_no_action_;
+  } else {
+    const double speed = (*d.action)[0], heading = (*d.action)[1];
+    Vec2 to;
+    rec.lock = try_move(world_, agent_.position, speed, heading, to);
+    if (rec.lock == Lock::blocked) {
+      ++locked_blocked_;
+    } else {
+      agent_.position = to;
+      agent_.speed = speed;
+      agent_.heading = wrap((*domain_)[1], heading);
+    }
+  }
+  reached_ = cell_of(agent_.position) == world_.target();
+  rec.position = agent_.position;
+  rec.reached = reached_;
+  rec.world = &world_;
+  return rec;
+}
+
+RunResult Episode::result(std::size_t run) const {
+  RunResult r;
+  r.method = method_.name;
+  r.rate = rate_;
+  r.run = run;
+  r.seed = seed_;
+  r.success = reached_;
+  r.steps = steps_;
+  r.locked_no_action = locked_no_action_;
+  r.locked_blocked = locked_blocked_;
+  if (!decision_us_.empty()) {
+    double sum = 0;
+    for (double t : decision_us_)
+      sum += t;
+    r.decision_us_mean = sum / static_cast<double>(decision_us_.size());
+    r.decision_us_median = median(decision_us_);
+    r.decision_us_max = *std::max_element(decision_us_.begin(), decision_us_.end());
+    std::size_t total = 0;
+    for (std::size_t a : agenda_)
+      total += a;
+    r.agenda_mean = static_cast<double>(total) / static_cast<double>(agenda_.size());
+    r.agenda_max = *std::max_element(agenda_.begin(), agenda_.end());
+  }
+  return r;
+}
+
+RunResult run_episode(const SimConfig& config, const Method& method, double rate, std::size_t run,
+                      std::uint64_t seed, const StepObserver* observer) {
+  Episode e(config, method, rate, seed);
+  while (!e.done()) {
+    const StepRecord rec = e.step();
+    if (observer && *observer) (*observer)(rec);
+  }
+  return e.result(run);
+}
+
+}  // namespace intervote::sim

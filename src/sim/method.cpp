@@ -1,0 +1,205 @@
+#include "intervote/sim/method.hpp"
+
+#include <set>
+
+#include "intervote/error.hpp"
+#include "intervote/json_input.hpp"
+#include "intervote/scenario.hpp"
+#include "intervote/sim/behaviors.hpp"
+
+namespace intervote::sim {
+
+using json_in::element;
+using json_in::member;
+using nlohmann::json;
+
+namespace {
+
+constexpr std::string_view kExact = "exact-";
+
+std::string known_names() {
+  std::string known;
+  for (const std::string& n : builtin_method_names())
+    known += (known.empty() ? "" : ", ") + n;
+  return known;
+}
+
+bool is_builtin(std::string_view name) {
+  for (const std::string& n : builtin_method_names())
+    if (n == name) return true;
+  return false;
+}
+
+// The core's option keys of a scenario file (docs/scenario-format.md), over `o`.
+void read_core_options(const json& j, const std::string& field, Options& o) {
+  auto f = [&](const char* key) { return member(field, key); };
+  auto text = [&](const char* key) { return json_in::string(j[key], f(key)); };
+  if (j.contains("alternatives"))
+    o.alternatives = parse_alternative_form(text("alternatives"), f("alternatives"));
+  if (j.contains("indifference"))
+    o.indifference = parse_indifference(text("indifference"), f("indifference"));
+  if (j.contains("before")) o.before = parse_before_vote(text("before"), f("before"));
+  if (j.contains("split")) o.split = parse_split(text("split"), f("split"));
+  if (j.contains("agenda_cap")) {
+    const std::uint64_t cap = json_in::unsigned_integer(j["agenda_cap"], f("agenda_cap"));
+    if (cap == 0) throw InputError(f("agenda_cap"), "must be at least 1");
+    o.agenda_cap = static_cast<std::size_t>(cap);
+  }
+  if (j.contains("preference")) {
+    const json& p = j["preference"];
+    const std::string pf = f("preference");
+    json_in::expect_object(p, pf, {"measure", "combine", "scale"});
+    auto ptext = [&](const char* key) { return json_in::string(p[key], member(pf, key)); };
+    if (p.contains("measure"))
+      o.preference.measure = parse_measure(ptext("measure"), member(pf, "measure"));
+    if (p.contains("combine"))
+      o.preference.combine = parse_combine(ptext("combine"), member(pf, "combine"));
+    if (p.contains("scale")) o.preference.scale = parse_scale(ptext("scale"), member(pf, "scale"));
+  }
+  if (j.contains("vote")) {
+    // The episode seeds every decision itself (one seed a step, from the run's seed).
+    if (j["vote"].is_object() && j["vote"].contains("seed"))
+      throw InputError(member(f("vote"), "seed"),
+                       "is set by the episode, one a step from the run's seed");
+    o.vote = read_vote_options(j["vote"], f("vote"), o.vote);
+  }
+  if (j.contains("select")) {
+    const json& s = j["select"];
+    const std::string sf = f("select");
+    json_in::expect_object(s, sf, {"method", "sigma", "budget"});
+    if (s.contains("method")) o.select.method = json_in::string(s["method"], member(sf, "method"));
+    if (s.contains("sigma")) o.select.sigma = json_in::number(s["sigma"], member(sf, "sigma"));
+    if (s.contains("budget")) {
+      const std::uint64_t b = json_in::unsigned_integer(s["budget"], member(sf, "budget"));
+      if (b < 1 || b > 1000000000) throw InputError(member(sf, "budget"), "must be in [1, 1e9]");
+      o.select.budget = static_cast<int>(b);
+    }
+    make_point_selector(o.select, sf);  // an unknown method or a bad sigma names its field
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> paper_method_names() {
+  std::vector<std::string> out;
+  for (std::string_view n : preset_names())
+    out.emplace_back(n);
+  return out;
+}
+
+std::vector<std::string> builtin_method_names() {
+  std::vector<std::string> out = paper_method_names();
+  for (const char* n : {"median-before", "median-after", "one-of-result"})
+    out.push_back(std::string(kExact) + n);
+  return out;
+}
+
+Method method_by_name(std::string_view name, const std::string& field) {
+  if (!is_builtin(name))
+    throw InputError(field, "unknown method '" + std::string(name) + "' (" + known_names() + ")");
+  Method m;
+  m.name = std::string(name);
+  std::string_view preset_name = name;
+  if (name.starts_with(kExact)) {
+    preset_name.remove_prefix(kExact.size());
+    m.restriction = RestrictionForm::exact;
+  }
+  m.options = preset(preset_name, field);
+  if (preset_name == "no-indiff-2") m.avoid = AvoidProposals::bounds;
+  return m;
+}
+
+bool available(const Method& m) {
+  return m.restriction == RestrictionForm::box || exact_restriction_available();
+}
+
+void require_available(const Method& m) {
+  if (!available(m))
+    throw InputError("method", "'" + m.name +
+                                   "' uses the exact restriction, which needs intervote::nlopt; "
+                                   "this build has none (configure with NLopt and muparser)");
+}
+
+Method read_method(const json& j, const std::string& field) {
+  if (j.is_string()) return method_by_name(j.get<std::string>(), field);
+  json_in::expect_object(j, field,
+                         {"name", "preset", "restriction", "avoid", "alternatives", "indifference",
+                          "before", "split", "agenda_cap", "preference", "vote", "select"});
+  auto f = [&](const char* key) { return member(field, key); };
+  if (!j.contains("name")) throw InputError(f("name"), "is required");
+  const std::string name = json_in::string(j["name"], f("name"));
+  if (name.empty()) throw InputError(f("name"), "must not be empty");
+  Method m;
+  if (j.contains("preset"))
+    m = method_by_name(json_in::string(j["preset"], f("preset")), f("preset"));
+  m.name = name;
+  if (j.contains("restriction"))
+    m.restriction = parse_restriction_form(json_in::string(j["restriction"], f("restriction")),
+                                           f("restriction"));
+  if (j.contains("avoid"))
+    m.avoid = parse_avoid_proposals(json_in::string(j["avoid"], f("avoid")), f("avoid"));
+  read_core_options(j, field, m.options);
+  return m;
+}
+
+std::vector<Method> read_methods(const json& j, const std::string& field) {
+  json_in::expect_array(j, field);
+  std::vector<Method> out;
+  std::set<std::string, std::less<>> names;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const std::string f = element(field, i);
+    Method m = read_method(j[i], f);
+    if (j[i].is_object() && is_builtin(m.name))
+      throw InputError(member(f, "name"),
+                       "'" + m.name + "' is a built-in method; give yours another name");
+    if (!names.insert(m.name).second)
+      throw InputError(j[i].is_object() ? member(f, "name") : f,
+                       "method '" + m.name + "' given twice");
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+nlohmann::ordered_json to_json(const Method& m) {
+  const Options& o = m.options;
+  nlohmann::ordered_json j;
+  j["name"] = m.name;
+  j["restriction"] = to_string(m.restriction);
+  j["avoid"] = to_string(m.avoid);
+  j["alternatives"] = to_string(o.alternatives);
+  j["indifference"] = to_string(o.indifference);
+  j["before"] = to_string(o.before);
+  j["split"] = to_string(o.split);
+  j["agenda_cap"] = o.agenda_cap;
+  j["preference"] = {{"measure", to_string(o.preference.measure)},
+                     {"combine", to_string(o.preference.combine)},
+                     {"scale", to_string(o.preference.scale)}};
+  j["vote"] = {{"rule", o.vote.rule},
+               {"ties", to_string(o.vote.ties)},
+               {"tiebreak", to_string(o.vote.tiebreak)}};
+  j["select"] = {
+      {"method", o.select.method}, {"sigma", o.select.sigma}, {"budget", o.select.budget}};
+  return j;
+}
+
+std::string_view to_string(RestrictionForm f) {
+  return f == RestrictionForm::box ? "box" : "exact";
+}
+
+std::string_view to_string(AvoidProposals a) {
+  return a == AvoidProposals::one ? "one" : "bounds";
+}
+
+RestrictionForm parse_restriction_form(std::string_view s, const std::string& field) {
+  if (s == "box") return RestrictionForm::box;
+  if (s == "exact") return RestrictionForm::exact;
+  throw InputError(field, "unknown restriction form '" + std::string(s) + "' (box, exact)");
+}
+
+AvoidProposals parse_avoid_proposals(std::string_view s, const std::string& field) {
+  if (s == "one") return AvoidProposals::one;
+  if (s == "bounds") return AvoidProposals::bounds;
+  throw InputError(field, "unknown AvoidObstacle proposal '" + std::string(s) + "' (one, bounds)");
+}
+
+}  // namespace intervote::sim

@@ -1,0 +1,14 @@
+# Tests of intervote::sim: the grid world, the behaviours, the methods as data, the episode.
+function(intervote_sim_test name)
+  intervote_test(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE intervote::sim)
+endfunction()
+
+intervote_sim_test(test_sim_world world_test.cpp)
+intervote_sim_test(test_sim_config config_test.cpp)
+intervote_sim_test(test_sim_behaviors behaviors_test.cpp)
+intervote_sim_test(test_sim_episode episode_test.cpp)
+if(TARGET intervote_nlopt)
+  # The exact restriction, checked against plain geometry (and classified boxes).
+  intervote_sim_test(test_sim_exact exact_restriction_test.cpp)
+endif()

@@ -1,0 +1,194 @@
+// The simulator's configuration and methods as JSON: defaults, round trips, and errors that name
+// the offending field.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "intervote/error.hpp"
+#include "intervote/sim/config.hpp"
+#include "intervote/sim/method.hpp"
+
+namespace {
+
+using intervote::InputError;
+using intervote::sim::Method;
+using intervote::sim::read_method;
+using intervote::sim::read_methods;
+using intervote::sim::read_sim_config;
+using intervote::sim::SimConfig;
+using nlohmann::json;
+
+// The field an InputError names, or "" when none is thrown.
+template <class F>
+std::string error_field(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.field();
+  }
+  return "";
+}
+
+std::string config_error(const char* text, const std::string& prefix = "") {
+  return error_field([&] { read_sim_config(json::parse(text), prefix); });
+}
+
+std::string methods_error(const char* text) {
+  return error_field([&] { read_methods(json::parse(text)); });
+}
+
+TEST(sim_config, DefaultsAreThePapersSetup) {
+  const SimConfig c;
+  EXPECT_EQ(c.width, 21);
+  EXPECT_EQ(c.height, 21);
+  EXPECT_EQ(c.obstacle_count(), 110u);  // round(0.25 × 441)
+  EXPECT_EQ(c.free_cells(), 441u - 110u - 2u);
+  EXPECT_EQ(c.start_cell(), (intervote::sim::Cell{0, 0}));
+  EXPECT_EQ(c.target_cell(), (intervote::sim::Cell{20, 20}));
+  EXPECT_EQ(c.step_limit, 200u);
+  EXPECT_EQ(c.speed_max, 3);
+  EXPECT_EQ(c.perception_radius, 2);
+  EXPECT_EQ(c.wished_speed, 1);
+  EXPECT_NO_THROW(intervote::sim::validate(c));
+  const auto j = to_json(c);
+  EXPECT_EQ(j.at("start_speed"), 1.0);
+  EXPECT_DOUBLE_EQ(j.at("start_heading").get<double>(), 45);
+  // The target follows the size unless given.
+  SimConfig big;
+  big.width = 31;
+  EXPECT_EQ(big.target_cell(), (intervote::sim::Cell{30, 20}));
+}
+
+TEST(sim_config, ReadsEveryKeyAndRoundTrips) {
+  const SimConfig c = read_sim_config(json::parse(R"({
+    "width": 15, "height": 11, "obstacle_share": 0.2, "start": {"x": 1, "y": 2},
+    "target": {"x": 13, "y": 9}, "step_limit": 150, "speed_max": 2.5, "perception_radius": 3,
+    "edge_as_obstacles": true, "wished_speed": 1.5, "start_speed": 0, "start_heading": 90,
+    "goal_tolerance": 0, "inertia_heading_tolerance": 2, "inertia_speed_tolerance": 0.2,
+    "avoid_margin": 1, "avoid_speed": "current"})"));
+  EXPECT_EQ(c.width, 15);
+  EXPECT_EQ(c.height, 11);
+  EXPECT_EQ(c.obstacle_count(), 33u);  // round(0.2 × 165)
+  EXPECT_EQ(c.start_cell(), (intervote::sim::Cell{1, 2}));
+  EXPECT_EQ(c.target_cell(), (intervote::sim::Cell{13, 9}));
+  EXPECT_EQ(c.step_limit, 150u);
+  EXPECT_EQ(c.speed_max, 2.5);
+  EXPECT_EQ(c.perception_radius, 3);
+  EXPECT_TRUE(c.edge_as_obstacles);
+  EXPECT_EQ(c.wished_speed, 1.5);
+  EXPECT_EQ(c.start_speed, 0.0);
+  EXPECT_EQ(c.start_heading, 90.0);
+  EXPECT_EQ(c.goal_tolerance, 0);
+  EXPECT_EQ(c.inertia_heading_tolerance, 2);
+  EXPECT_EQ(c.inertia_speed_tolerance, 0.2);
+  EXPECT_EQ(c.avoid_margin, 1);
+  EXPECT_EQ(c.avoid_speed, intervote::sim::AvoidSpeed::current);
+  EXPECT_EQ(to_json(read_sim_config(json(to_json(c)))), to_json(c));
+  EXPECT_EQ(to_json(read_sim_config(json::object())), to_json(SimConfig{}));
+}
+
+TEST(sim_config, ErrorsNameTheField) {
+  EXPECT_EQ(config_error(R"({"widht": 21})"), "widht");
+  EXPECT_EQ(config_error(R"({"widht": 21})", "sim"), "sim.widht");
+  EXPECT_EQ(config_error(R"({"width": 0})"), "width");
+  EXPECT_EQ(config_error(R"({"width": 2.5})"), "width");
+  EXPECT_EQ(config_error(R"({"height": "21"})"), "height");
+  EXPECT_EQ(config_error(R"({"obstacle_share": 1})"), "obstacle_share");
+  EXPECT_EQ(config_error(R"({"obstacle_share": -0.1})"), "obstacle_share");
+  EXPECT_EQ(config_error(R"({"target": {"x": 21, "y": 0}})"), "target.x");
+  EXPECT_EQ(config_error(R"({"start": {"x": 0}})"), "start.y");
+  EXPECT_EQ(config_error(R"({"start": {"x": 0, "y": 0, "z": 0}})"), "start.z");
+  EXPECT_EQ(config_error(R"({"start": {"x": 20, "y": 20}})", "sim"), "sim.target");
+  EXPECT_EQ(config_error(R"({"step_limit": -1})"), "step_limit");
+  EXPECT_EQ(config_error(R"({"step_limit": 0})"), "step_limit");
+  EXPECT_EQ(config_error(R"({"speed_max": 0})"), "speed_max");
+  EXPECT_EQ(config_error(R"({"wished_speed": 4})"), "wished_speed");
+  EXPECT_EQ(config_error(R"({"start_speed": -1})"), "start_speed");
+  EXPECT_EQ(config_error(R"({"start_heading": 360})"), "start_heading");
+  EXPECT_EQ(config_error(R"({"perception_radius": -1})"), "perception_radius");
+  EXPECT_EQ(config_error(R"({"edge_as_obstacles": 1})"), "edge_as_obstacles");
+  EXPECT_EQ(config_error(R"({"goal_tolerance": 180})"), "goal_tolerance");
+  EXPECT_EQ(config_error(R"({"avoid_margin": 90})"), "avoid_margin");
+  EXPECT_EQ(config_error(R"({"avoid_speed": "max"})"), "avoid_speed");
+  EXPECT_EQ(config_error(R"({"inertia_speed_tolerance": -0.1})"), "inertia_speed_tolerance");
+  EXPECT_EQ(config_error(R"([1, 2])", "sim"), "sim");
+  EXPECT_EQ(config_error(R"({"width": 1, "height": 1})"), "width");
+}
+
+TEST(sim_method, WrittenMethodOverridesItsPreset) {
+  const Method m = read_method(json::parse(R"({
+    "name": "exact-uniform", "preset": "median-after", "restriction": "exact",
+    "select": {"method": "uniform"}, "preference": {"measure": "hausdorff"},
+    "vote": {"ties": "min", "tiebreak": "first"}, "split": "whole", "agenda_cap": 50})"));
+  EXPECT_EQ(m.name, "exact-uniform");
+  EXPECT_EQ(m.restriction, intervote::sim::RestrictionForm::exact);
+  EXPECT_EQ(m.options.select.method, "uniform");
+  EXPECT_EQ(m.options.preference.measure, intervote::Measure::hausdorff);
+  EXPECT_EQ(m.options.vote.ties, intervote::Ties::min);
+  EXPECT_EQ(m.options.vote.tiebreak, intervote::TieBreak::first);
+  EXPECT_EQ(m.options.split, intervote::SplitPolicy::whole);
+  EXPECT_EQ(m.options.agenda_cap, 50u);
+  // What the preset gave and was not overridden stays.
+  EXPECT_EQ(m.options.alternatives, intervote::AlternativeForm::intervals);
+  EXPECT_EQ(m.options.preference.combine, intervote::Combine::sum);
+
+  const Method two = read_method(json::parse(
+      R"({"name": "two-bounds-joker", "preset": "product", "avoid": "bounds", "before": "none"})"));
+  EXPECT_EQ(two.options.indifference, intervote::Indifference::joker);
+  EXPECT_EQ(two.avoid, intervote::sim::AvoidProposals::bounds);
+  // A preset's avoid carries over.
+  EXPECT_EQ(read_method(json::parse(R"({"name": "x", "preset": "no-indiff-2"})")).avoid,
+            intervote::sim::AvoidProposals::bounds);
+  // Without a preset: the core's defaults.
+  const Method bare = read_method(json::parse(R"({"name": "bare"})"));
+  EXPECT_EQ(to_json(bare).at("preference").at("measure"), "hausdorff");
+  EXPECT_EQ(bare.restriction, intervote::sim::RestrictionForm::box);
+}
+
+TEST(sim_method, ListsMixNamesAndObjectsAndRoundTrip) {
+  const auto ms = read_methods(json::parse(
+      R"(["no-indiff-2", {"name": "sharp", "preset": "one-of-result", "select": {"sigma": 0.02}}])"));
+  ASSERT_EQ(ms.size(), 2u);
+  EXPECT_EQ(ms[0].name, "no-indiff-2");
+  EXPECT_EQ(ms[1].options.select.sigma, 0.02);
+  EXPECT_EQ(ms[1].options.select.method, "normal-current");
+  for (const std::string& name : intervote::sim::builtin_method_names()) {
+    const Method m = intervote::sim::method_by_name(name);
+    EXPECT_EQ(to_json(read_method(json(to_json(m)))), to_json(m)) << name;
+  }
+}
+
+TEST(sim_method, ErrorsNameTheKey) {
+  EXPECT_EQ(methods_error(R"([{"name": "m", "colour": 1}])"), "methods[0].colour");
+  EXPECT_EQ(methods_error(R"([{"preset": "product"}])"), "methods[0].name");
+  EXPECT_EQ(methods_error(R"([{"name": ""}])"), "methods[0].name");
+  EXPECT_EQ(methods_error(R"([{"name": "m", "preset": "fast"}])"), "methods[0].preset");
+  EXPECT_EQ(methods_error(R"(["product", "fast"])"), "methods[1]");
+  EXPECT_EQ(methods_error(R"([{"name": "m", "restriction": "polygon"}])"),
+            "methods[0].restriction");
+  EXPECT_EQ(methods_error(R"([{"name": "m", "avoid": "two"}])"), "methods[0].avoid");
+  EXPECT_EQ(methods_error(R"([{"name": "m", "alternatives": "fuzzy"}])"),
+            "methods[0].alternatives");
+  EXPECT_EQ(methods_error(R"([{"name": "m", "preference": {"measure": "l2"}}])"),
+            "methods[0].preference.measure");
+  EXPECT_EQ(methods_error(R"([{"name": "m", "preference": {"weight": 1}}])"),
+            "methods[0].preference.weight");
+  EXPECT_EQ(methods_error(R"([{"name": "m", "vote": {"rule": "plurality-ish"}}])"),
+            "methods[0].vote.rule");
+  EXPECT_EQ(methods_error(R"([{"name": "m", "vote": {"seed": 3}}])"), "methods[0].vote.seed");
+  EXPECT_EQ(methods_error(R"([{"name": "m", "select": {"sigma": 0}}])"), "methods[0].select.sigma");
+  EXPECT_EQ(methods_error(R"([{"name": "m", "select": {"budget": 0}}])"),
+            "methods[0].select.budget");
+  EXPECT_EQ(methods_error(R"([{"name": "m", "agenda_cap": 0}])"), "methods[0].agenda_cap");
+  EXPECT_NE(methods_error(R"([{"name": "m", "select": {"method": "closest"}}])"), "");
+  // A written method may not take a built-in's name, and names are distinct.
+  EXPECT_EQ(methods_error(R"([{"name": "median-after", "preset": "median-before"}])"),
+            "methods[0].name");
+  EXPECT_EQ(methods_error(R"(["product", "product"])"), "methods[1]");
+  EXPECT_EQ(methods_error(R"([{"name": "m"}, {"name": "m"}])"), "methods[1].name");
+  EXPECT_EQ(methods_error(R"({"name": "m"})"), "methods");
+  EXPECT_EQ(methods_error(R"(["product", {"name": "m"}])"), "");
+}
+
+}  // namespace
