@@ -13,5 +13,8 @@ struct Command {
 
 Command add_decide(CLI::App& app);
 Command add_vote(CLI::App& app);
+Command add_experiment(CLI::App& app);
+Command add_merge(CLI::App& app);
+Command add_export(CLI::App& app);
 
 }  // namespace intervote::cli

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -70,6 +71,57 @@ const char* kBase = R"({
 
 std::string with(const std::string& extra) {
   return std::string(kBase) + extra + "}";
+}
+
+// The experiment through the binary: a small run into SQLite, resumed (nothing recomputed),
+// sharded and merged into the same runs, exported as CSV; bad arguments name the option.
+TEST(CliExperiment, RunResumeShardMergeExport) {
+  const std::string base = ::testing::TempDir() + "intervote_exp_" + std::to_string(getpid());
+  const std::string all = base + "_all.sqlite", s1 = base + "_s1.sqlite", s2 = base + "_s2.sqlite",
+                    merged = base + "_merged.sqlite", csv1 = base + "_csv_all",
+                    csv2 = base + "_csv_m";
+  for (const std::string& f : {all, s1, s2, merged})
+    std::remove(f.c_str());
+  const std::string args = " --runs 3 --methods no-indiff-1,median-after --rates 5,25 --seed 7";
+  const Outcome first = run("experiment --db " + all + args + " --jobs 2");
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_NE(first.out.find("no-indiff-1"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("median-after"), std::string::npos) << first.out;
+  EXPECT_NE(first.err.find("12 runs computed, 0 already stored"), std::string::npos) << first.err;
+  const Outcome again = run("experiment --db " + all + args);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.err.find("0 runs computed, 12 already stored"), std::string::npos) << again.err;
+  ASSERT_EQ(run("experiment --db " + s1 + args + " --shard 1/2").status, 0);
+  ASSERT_EQ(run("experiment --db " + s2 + args + " --shard 2/2").status, 0);
+  const Outcome m = run("merge " + s1 + " " + s2 + " --db " + merged);
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_NE(m.err.find("12 runs written"), std::string::npos) << m.err;
+  ASSERT_EQ(run("export " + all + " --csv " + csv1).status, 0);
+  ASSERT_EQ(run("export " + merged + " --csv " + csv2).status, 0);
+  // The same runs, but for the wall-clock decision times: compare the columns before them.
+  auto rows = [](const std::string& file) {
+    std::vector<std::string> out;
+    std::istringstream in(slurp(file));
+    std::string header, line;
+    std::getline(in, header);
+    const std::size_t timing = std::count(
+        header.begin(), header.begin() + static_cast<std::ptrdiff_t>(header.find("decision")), ',');
+    while (std::getline(in, line)) {
+      std::size_t at = 0;
+      for (std::size_t k = 0; k < timing; ++k)
+        at = line.find(',', at) + 1;
+      out.push_back(line.substr(line.find(',') + 1, at - line.find(',') - 1));
+    }
+    return out;
+  };
+  const auto a = rows(csv1 + "/runs.csv"), b = rows(csv2 + "/runs.csv");
+  EXPECT_EQ(a.size(), 12u);
+  EXPECT_EQ(a, b);
+  expect_input_error(run("experiment --db " + base + "_bad.sqlite --methods nope"), "methods");
+  expect_input_error(run("experiment --db " + base + "_bad.sqlite --rates 5,x"), "rates");
+  expect_input_error(run("experiment --db " + base + "_bad.sqlite --shard 3/2"), "shard");
+  for (const std::string& f : {all, s1, s2, merged, base + "_bad.sqlite"})
+    std::remove(f.c_str());
 }
 
 }  // namespace
