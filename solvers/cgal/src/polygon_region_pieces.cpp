@@ -1,9 +1,9 @@
 // Connected pieces and cells of a polygon region, in canonical order.
 
 #include <algorithm>
-#include <numeric>
 
 #include "intervote/cgal/polygon_region.hpp"
+#include "intervote/connected.hpp"
 #include "region_support.hpp"
 #include "thin.hpp"
 
@@ -108,33 +108,16 @@ RegionList PolygonRegion::pieces() const {
   std::vector<Atom> atoms;
   atoms_of(*this, atoms);
   if (atoms.empty()) return {};
-  const std::size_t n = atoms.size();
-  // Closed parts that share a point are one piece (union-find), as BoxRegion does for boxes.
-  std::vector<std::size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), std::size_t{0});
-  auto root = [&](std::size_t i) {
-    while (parent[i] != i)
-      i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  std::size_t groups = n;
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
-      if (root(i) == root(j) || !touch(*this, atoms[i], atoms[j])) continue;
-      parent[root(j)] = root(i);
-      --groups;
-    }
-  if (groups == 1)
+  // Closed parts that share a point are one piece, as BoxRegion does for boxes.
+  const auto groups = connected_groups(
+      atoms.size(), [&](std::size_t i, std::size_t j) { return touch(*this, atoms[i], atoms[j]); });
+  if (groups.size() == 1)
     if (RegionPtr self = shared_self()) return {self};
   std::vector<std::vector<Atom>> members;
-  std::vector<std::size_t> group_of(n, n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t r = root(i);
-    if (group_of[r] == n) {
-      group_of[r] = members.size();
-      members.emplace_back();
-    }
-    members[group_of[r]].push_back(atoms[i]);
+  for (const auto& g : groups) {
+    members.emplace_back();
+    for (std::size_t i : g)
+      members.back().push_back(atoms[i]);
   }
   RegionList out;
   out.reserve(members.size());

@@ -68,7 +68,61 @@ Enclosure scaled(const Enclosure& v, double a, double b) {
   return b == 0 ? m : m + Enclosure(b);
 }
 
-template <class T>
+// How a predicate's comparisons, logic and calls read. GForm: the g <= 0 form the restrictions
+// use (a < b and a <= b hold where a - b <= 0, the closure of a < b; && and || are Kleene's).
+struct GForm {
+  template <class T>
+  static T less(const T& a, const T& b) {
+    return a - b;
+  }
+  template <class T>
+  static T less_equal(const T& a, const T& b) {
+    return a - b;
+  }
+  template <class T>
+  static T greater(const T& a, const T& b) {
+    return b - a;
+  }
+  template <class T>
+  static T greater_equal(const T& a, const T& b) {
+    return b - a;
+  }
+  template <class T>
+  static T conjunction(const T& a, const T& b) {
+    return both(a, b);
+  }
+  template <class T>
+  static T disjunction(const T& a, const T& b) {
+    return either(a, b);
+  }
+  template <class T>
+  static T apply(Fn fn, std::span<const T> args) {
+    return call(fn, args);
+  }
+};
+
+// As mu::Parser::Eval computes it: comparisons and logic give 1 or 0, and min / max are
+// std::min / std::max chains (which skip a NaN in second position); the other functions ours.
+struct Muparser {
+  static double truth(bool v) { return v ? 1.0 : 0.0; }
+  static double less(double a, double b) { return truth(a < b); }
+  static double less_equal(double a, double b) { return truth(a <= b); }
+  static double greater(double a, double b) { return truth(a > b); }
+  static double greater_equal(double a, double b) { return truth(a >= b); }
+  static double conjunction(double a, double b) { return truth(a != 0 && b != 0); }
+  static double disjunction(double a, double b) { return truth(a != 0 || b != 0); }
+  static double apply(Fn fn, std::span<const double> args) {
+    if (fn != Fn::min && fn != Fn::max) return call(fn, args);
+    double r = args[0];
+    for (double v : args)
+      r = fn == Fn::min ? std::min(r, v) : std::max(r, v);
+    return r;
+  }
+};
+
+// The one interpreter: a stack machine over the instruction list, for doubles (points) and
+// enclosures (boxes), with the comparison rules of R.
+template <class R, class T>
 T run(const Program& p, std::span<const T> x) {
   Stack<T> st;
   st.reserve(p.stack);
@@ -112,27 +166,30 @@ T run(const Program& p, std::span<const T> x) {
       case Op::pow:
         binary([](const T& a, const T& b) { return power(a, b); });
         break;
-      // g <= 0 form: a < b and a <= b hold where a - b <= 0 (the closure of a < b).
       case Op::less:
+        binary([](const T& a, const T& b) { return R::less(a, b); });
+        break;
       case Op::less_equal:
-        binary([](const T& a, const T& b) { return a - b; });
+        binary([](const T& a, const T& b) { return R::less_equal(a, b); });
         break;
       case Op::greater:
+        binary([](const T& a, const T& b) { return R::greater(a, b); });
+        break;
       case Op::greater_equal:
-        binary([](const T& a, const T& b) { return b - a; });
+        binary([](const T& a, const T& b) { return R::greater_equal(a, b); });
         break;
       case Op::logical_and:
-        binary([](const T& a, const T& b) { return both(a, b); });
+        binary([](const T& a, const T& b) { return R::conjunction(a, b); });
         break;
       case Op::logical_or:
-        binary([](const T& a, const T& b) { return either(a, b); });
+        binary([](const T& a, const T& b) { return R::disjunction(a, b); });
         break;
       case Op::negate:
         st.back() = -st.back();
         break;
       case Op::call: {
         const std::size_t first = st.size() - in.argc;
-        T r = call(in.fn, std::span<const T>(st.data() + first, in.argc));
+        T r = R::apply(in.fn, std::span<const T>(st.data() + first, in.argc));
         st.resize(first + 1);
         st.back() = r;
         break;
@@ -285,95 +342,14 @@ Enclosure call(Fn fn, std::span<const Enclosure> a) {
 }
 
 double evaluate(const Program& p, std::span<const double> x) {
-  return run<double>(p, x);
+  return run<GForm, double>(p, x);
 }
 Enclosure evaluate(const Program& p, std::span<const Enclosure> x) {
-  return run<Enclosure>(p, x);
+  return run<GForm, Enclosure>(p, x);
 }
 
-// As mu::Parser::Eval computes it (comparisons and logic on doubles, std::min/std::max chains
-// that skip a NaN in second position), with our function definitions.
 double muparser_value(const Program& p, std::span<const double> x) {
-  Stack<double> st;
-  st.reserve(p.stack);
-  auto binary = [&](auto f) {
-    const double b = st.back();
-    st.pop_back();
-    st.back() = f(st.back(), b);
-  };
-  auto truth = [](bool v) { return v ? 1.0 : 0.0; };
-  for (const Instr& in : p.code) {
-    switch (in.op) {
-      case Op::constant:
-        st.push_back(in.a);
-        break;
-      case Op::var:
-        st.push_back(load(p, x, in.var));
-        break;
-      case Op::var_mul:
-        st.push_back(scaled(load(p, x, in.var), in.a, in.b));
-        break;
-      case Op::var_pow2:
-        st.push_back(square(load(p, x, in.var)));
-        break;
-      case Op::var_pow3:
-        st.push_back(cube(load(p, x, in.var)));
-        break;
-      case Op::var_pow4:
-        st.push_back(fourth(load(p, x, in.var)));
-        break;
-      case Op::add:
-        binary([](double a, double b) { return a + b; });
-        break;
-      case Op::sub:
-        binary([](double a, double b) { return a - b; });
-        break;
-      case Op::mul:
-        binary([](double a, double b) { return a * b; });
-        break;
-      case Op::div:
-        binary([](double a, double b) { return a / b; });
-        break;
-      case Op::pow:
-        binary([](double a, double b) { return std::pow(a, b); });
-        break;
-      case Op::less:
-        binary([&](double a, double b) { return truth(a < b); });
-        break;
-      case Op::less_equal:
-        binary([&](double a, double b) { return truth(a <= b); });
-        break;
-      case Op::greater:
-        binary([&](double a, double b) { return truth(a > b); });
-        break;
-      case Op::greater_equal:
-        binary([&](double a, double b) { return truth(a >= b); });
-        break;
-      case Op::logical_and:
-        binary([&](double a, double b) { return truth(a != 0 && b != 0); });
-        break;
-      case Op::logical_or:
-        binary([&](double a, double b) { return truth(a != 0 || b != 0); });
-        break;
-      case Op::negate:
-        st.back() = -st.back();
-        break;
-      case Op::call: {
-        const std::size_t first = st.size() - in.argc;
-        double r = st[first];
-        if (in.fn == Fn::min || in.fn == Fn::max) {
-          for (std::size_t k = first; k < st.size(); ++k)
-            r = in.fn == Fn::min ? std::min(r, st[k]) : std::max(r, st[k]);
-        } else {
-          r = call(in.fn, std::span<const double>(st.data() + first, in.argc));
-        }
-        st.resize(first + 1);
-        st.back() = r;
-        break;
-      }
-    }
-  }
-  return st.back();
+  return run<Muparser, double>(p, x);
 }
 
 }  // namespace intervote::nlopt::detail
