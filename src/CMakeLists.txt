@@ -23,6 +23,16 @@ add_library(intervote_core
   scenario.cpp
   tie_break.cpp
   voting_rule.cpp
+  rules/approval_voting.cpp
+  rules/baldwin.cpp
+  rules/copeland.cpp
+  rules/elimination.cpp
+  rules/kemeny.cpp
+  rules/nanson.cpp
+  rules/pairwise.cpp
+  rules/plurality.cpp
+  rules/range_voting.cpp
+  rules/schulze.cpp
   selectors/chebyshev.cpp
   selectors/closest_current.cpp
   selectors/make_point_selector.cpp

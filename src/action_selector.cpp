@@ -16,7 +16,7 @@ ActionSelector::ActionSelector(Domain domain, Options options)
 ActionSelector::ActionSelector(std::shared_ptr<const Domain> domain, Options options)
     : domain_(std::move(domain)),
       options_(std::move(options)),
-      rule_(make_voting_rule(options_.vote.rule, options_.vote.ties)),
+      rule_(make_voting_rule(options_.vote.rule, options_.vote.ties, options_.vote.approval)),
       selector_(options_.select.custom ? options_.select.custom
                                        : make_point_selector(options_.select)) {
   if (!domain_ || domain_->size() == 0) throw InputError("domain", "needs at least one component");
@@ -180,7 +180,7 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
   }
 
   // 5. aggregate
-  out.scores = rule_->scores(out.ballots, n);
+  out.scores = rule_->scores(Profile{out.ballots, n, &out.measures});
   out.winner = pick_winner(out.scores, rule_->lower_wins(), options_.vote.tiebreak, rng);
   if (!out.winner) return out;  // empty agenda: a locked decision
 

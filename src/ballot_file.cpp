@@ -60,12 +60,12 @@ BallotFile read_ballot_file(const json& j) {
     f.ballots.push_back(std::move(ballot));
   }
   if (j.contains("vote")) f.vote = read_vote_options(j["vote"], "vote", f.vote);
-  make_voting_rule(f.vote.rule, f.vote.ties, "vote.rule");
+  make_voting_rule(f.vote.rule, f.vote.ties, f.vote.approval, "vote.rule");
   return f;
 }
 
 nlohmann::ordered_json count_ballot_file(const BallotFile& f) {
-  const auto rule = make_voting_rule(f.vote.rule, f.vote.ties, "vote.rule");
+  const auto rule = make_voting_rule(f.vote.rule, f.vote.ties, f.vote.approval, "vote.rule");
   const std::vector<double> scores = rule->scores(f.ballots, f.alternatives.size());
   Rng rng(f.vote.seed);
   const auto winner = pick_winner(scores, rule->lower_wins(), f.vote.tiebreak, rng);

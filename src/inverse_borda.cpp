@@ -1,46 +1,40 @@
 #include "intervote/inverse_borda.hpp"
 
-#include "intervote/error.hpp"
-
 namespace intervote {
 
-std::vector<double> InverseBorda::scores(const std::vector<Ballot>& ballots,
-                                         std::size_t alternatives) const {
-  std::vector<double> s(alternatives, 0.0);
-  for (std::size_t b = 0; b < ballots.size(); ++b) {
-    std::size_t position = 1;  // first position the next group occupies
-    std::size_t rank = 1;      // dense rank of the next group
-    std::size_t counted = 0;
-    for (const auto& group : ballots[b].order) {
-      const double k = static_cast<double>(group.size());
-      double points = 0;
-      switch (ties_) {
-        case Ties::average:
-          points = static_cast<double>(position) + (k - 1) / 2;
-          break;
-        case Ties::min:
-          points = static_cast<double>(position);
-          break;
-        case Ties::dense:
-          points = static_cast<double>(rank);
-          break;
-      }
-      for (std::size_t a : group) {
-        if (a >= alternatives)
-          throw InputError(
-              "ballots[" + std::to_string(b) + "]",
-              "ranks alternative " + std::to_string(a) + " of " + std::to_string(alternatives));
-        s[a] += points;
-      }
-      position += group.size();
-      counted += group.size();
-      ++rank;
+void InverseBorda::add_points(const Ballot& ballot, const std::vector<bool>& live,
+                              std::vector<double>& s) const {
+  std::size_t position = 1;  // first position the next group occupies
+  std::size_t rank = 1;      // dense rank of the next group
+  for (const auto& group : ballot.order) {
+    std::size_t k = 0;
+    for (std::size_t a : group)
+      k += live[a] ? 1 : 0;
+    if (k == 0) continue;
+    double points = 0;
+    switch (ties_) {
+      case Ties::average:
+        points = static_cast<double>(position) + static_cast<double>(k - 1) / 2;
+        break;
+      case Ties::min:
+        points = static_cast<double>(position);
+        break;
+      case Ties::dense:
+        points = static_cast<double>(rank);
+        break;
     }
-    if (counted != alternatives)
-      throw InputError("ballots[" + std::to_string(b) + "]", "ranks " + std::to_string(counted) +
-                                                                 " alternatives, not " +
-                                                                 std::to_string(alternatives));
+    for (std::size_t a : group)
+      if (live[a]) s[a] += points;
+    position += k;
+    ++rank;
   }
+}
+
+std::vector<double> InverseBorda::tally(const Profile& p) const {
+  std::vector<double> s(p.alternatives, 0.0);
+  const std::vector<bool> all(p.alternatives, true);
+  for (const Ballot& b : p.ballots)
+    add_points(b, all, s);
   return s;
 }
 

@@ -120,11 +120,14 @@ void read_options(const json& j, Options& o, const Selectors& selectors) {
 }  // namespace
 
 VoteOptions read_vote_options(const json& v, const std::string& field, VoteOptions o) {
-  json_in::expect_object(v, field, {"rule", "ties", "tiebreak", "seed"});
+  json_in::expect_object(v, field, {"rule", "ties", "tiebreak", "seed", "approval"});
   if (v.contains("ties"))
     o.ties = parse_ties(json_in::string(v["ties"], member(field, "ties")), member(field, "ties"));
   if (v.contains("rule")) o.rule = json_in::string(v["rule"], member(field, "rule"));
-  make_voting_rule(o.rule, o.ties, member(field, "rule"));  // an unknown rule names its field
+  if (v.contains("approval"))
+    o.approval = json_in::number(v["approval"], member(field, "approval"));
+  if (!(o.approval >= 0)) throw InputError(member(field, "approval"), "must be a number >= 0");
+  make_voting_rule(o.rule, o.ties, o.approval, member(field, "rule"));  // names its field
   if (v.contains("tiebreak"))
     o.tiebreak = parse_tie_break(json_in::string(v["tiebreak"], member(field, "tiebreak")),
                                  member(field, "tiebreak"));

@@ -11,11 +11,14 @@ class InverseBorda final : public VotingRule {
   explicit InverseBorda(Ties ties = Ties::average) : ties_(ties) {}
 
   std::string_view name() const override { return "inverse-borda"; }
-  std::vector<double> scores(const std::vector<Ballot>& ballots,
-                             std::size_t alternatives) const override;
   bool lower_wins() const override { return true; }
+  // The points of one ballot restricted to the alternatives with live[a] (the others removed,
+  // as elimination rules need), added to s.
+  void add_points(const Ballot& ballot, const std::vector<bool>& live,
+                  std::vector<double>& s) const;
 
  private:
+  std::vector<double> tally(const Profile& p) const override;
   Ties ties_;
 };
 

@@ -30,6 +30,8 @@ enum class BeforeVote { none, median };
 struct VoteOptions {
   std::string rule = "inverse-borda";
   Ties ties = Ties::average;
+  // approval: a behaviour approves the alternatives whose measure is at most this.
+  double approval = 0.1;
   TieBreak tiebreak = TieBreak::random;
   // Seeds the decision's generator: tie-break and point selection draw from it.
   std::uint64_t seed = 0;

@@ -176,7 +176,8 @@ nlohmann::ordered_json to_json(const Method& m) {
                      {"scale", to_string(o.preference.scale)}};
   j["vote"] = {{"rule", o.vote.rule},
                {"ties", to_string(o.vote.ties)},
-               {"tiebreak", to_string(o.vote.tiebreak)}};
+               {"tiebreak", to_string(o.vote.tiebreak)},
+               {"approval", o.vote.approval}};
   j["select"] = {
       {"method", o.select.method}, {"sigma", o.select.sigma}, {"budget", o.select.budget}};
   return j;

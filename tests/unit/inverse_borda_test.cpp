@@ -71,10 +71,11 @@ TEST(InverseBorda, MalformedBallotsThrow) {
 }
 
 TEST(VotingRule, Factory) {
-  auto r = intervote::make_voting_rule("inverse-borda", Ties::min);
+  auto r = intervote::make_voting_rule("inverse-borda", Ties::min, 0.1);
   EXPECT_EQ(r->name(), "inverse-borda");
   EXPECT_EQ(r->scores({{{{0}, {1, 2}, {3}}}}, 4), (Scores{1, 2, 2, 4}));
-  EXPECT_THROW(intervote::make_voting_rule("plurality-of-one", Ties::min), intervote::InputError);
+  EXPECT_THROW(intervote::make_voting_rule("plurality-of-one", Ties::min, 0.1),
+               intervote::InputError);
   EXPECT_EQ(intervote::parse_ties("dense", "f"), Ties::dense);
   EXPECT_THROW(intervote::parse_ties("max", "f"), intervote::InputError);
 }
