@@ -9,6 +9,7 @@ add_library(intervote_core
   box.cpp
   box_region.cpp
   box_restriction.cpp
+  clones.cpp
   connected.cpp
   domain.cpp
   interval.cpp

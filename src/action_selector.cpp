@@ -180,8 +180,22 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
   }
 
   // 5. aggregate
-  out.scores = rule_->scores(Profile{out.ballots, n, &out.measures});
-  out.winner = pick_winner(out.scores, rule_->lower_wins(), options_.vote.tiebreak, rng);
+  // Proposals, for the clone policy: the pieces of one (behaviour, proposal) form one group.
+  // (Pieces of one proposal need not be adjacent: the agenda orders a behaviour's pieces by hull.)
+  std::vector<std::size_t> group_of(n);
+  std::vector<std::vector<std::size_t>> group_id(behaviors.size());
+  std::size_t groups = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& ids = group_id[out.agenda[i].behavior];
+    const std::size_t k = out.agenda[i].proposal;
+    if (ids.size() <= k) ids.resize(k + 1, n);
+    if (ids[k] == n) ids[k] = groups++;
+    group_of[i] = ids[k];
+  }
+  CloneVote vote = vote_with_clones(*rule_, options_.vote.clones, out.ballots, out.measures,
+                                    group_of, options_.vote.tiebreak, rng);
+  out.scores = std::move(vote.scores);
+  out.winner = vote.winner;
   if (!out.winner) return out;  // empty agenda: a locked decision
 
   // 6. select a point inside the exact winning region

@@ -120,7 +120,10 @@ void read_options(const json& j, Options& o, const Selectors& selectors) {
 }  // namespace
 
 VoteOptions read_vote_options(const json& v, const std::string& field, VoteOptions o) {
-  json_in::expect_object(v, field, {"rule", "ties", "tiebreak", "seed", "approval"});
+  json_in::expect_object(v, field, {"rule", "ties", "tiebreak", "seed", "approval", "clones"});
+  if (v.contains("clones"))
+    o.clones = parse_clones(json_in::string(v["clones"], member(field, "clones")),
+                            member(field, "clones"));
   if (v.contains("ties"))
     o.ties = parse_ties(json_in::string(v["ties"], member(field, "ties")), member(field, "ties"));
   if (v.contains("rule")) o.rule = json_in::string(v["rule"], member(field, "rule"));

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "intervote/clones.hpp"
 #include "intervote/measure.hpp"
 #include "intervote/point_selector.hpp"
 #include "intervote/tie_break.hpp"
@@ -32,6 +33,8 @@ struct VoteOptions {
   Ties ties = Ties::average;
   // approval: a behaviour approves the alternatives whose measure is at most this.
   double approval = 0.1;
+  // How the pieces of a split proposal vote (clones.hpp); the paper counts every piece.
+  Clones clones = Clones::count;
   TieBreak tiebreak = TieBreak::random;
   // Seeds the decision's generator: tie-break and point selection draw from it.
   std::uint64_t seed = 0;

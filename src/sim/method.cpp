@@ -177,7 +177,8 @@ nlohmann::ordered_json to_json(const Method& m) {
   j["vote"] = {{"rule", o.vote.rule},
                {"ties", to_string(o.vote.ties)},
                {"tiebreak", to_string(o.vote.tiebreak)},
-               {"approval", o.vote.approval}};
+               {"approval", o.vote.approval},
+               {"clones", to_string(o.vote.clones)}};
   j["select"] = {
       {"method", o.select.method}, {"sigma", o.select.sigma}, {"budget", o.select.budget}};
   return j;
