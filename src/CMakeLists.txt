@@ -12,6 +12,7 @@ add_library(intervote_core
   clones.cpp
   connected.cpp
   domain.cpp
+  fallback.cpp
   interval.cpp
   inverse_borda.cpp
   json_input.cpp

@@ -5,6 +5,7 @@
 
 #include "intervote/box_region.hpp"
 #include "intervote/error.hpp"
+#include "intervote/fallback.hpp"
 #include "intervote/propose.hpp"
 #include "intervote/random.hpp"
 
@@ -196,7 +197,13 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
                                     group_of, options_.vote.tiebreak, rng);
   out.scores = std::move(vote.scores);
   out.winner = vote.winner;
-  if (!out.winner) return out;  // empty agenda: a locked decision
+  if (!out.winner) {  // empty agenda: a locked decision, or the fallback's point
+    if (options_.fallback) {
+      out.action = fallback_point(domain_, behaviors, current);
+      out.fallback = out.action.has_value();
+    }
+    return out;
+  }
 
   // 6. select a point inside the exact winning region
   const AgendaItem& w = out.agenda[*out.winner];

@@ -65,6 +65,31 @@ double BoxRestriction::clearance(const Domain& d, const Point& x) const {
   return m;
 }
 
+double BoxRestriction::violation(const Domain& d, const Point& x) const {
+  if (admits(x)) return 0.0;
+  if (mode_ == Mode::keep) {
+    // The distance from x to the box K.
+    double s = 0;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      const double t =
+          contains(d[i], box_[i], x[i]) ? 0.0 : distance(d[i], x[i], nearest(d[i], box_[i], x[i]));
+      s += (t / d[i].width()) * (t / d[i].width());
+    }
+    return std::sqrt(s);
+  }
+  // Inside R: out through its nearest face, not through one on or past the domain's edge.
+  double m = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const Component& c = d[i];
+    if (c.circular && box_[i] == whole(c)) continue;
+    if (c.circular || box_[i].lo > c.min)
+      m = std::min(m, distance(c, x[i], box_[i].lo) / c.width());
+    if (c.circular || box_[i].hi < c.max)
+      m = std::min(m, distance(c, x[i], box_[i].hi) / c.width());
+  }
+  return m;
+}
+
 bool BoxRestriction::admits(const Point& x) const {
   if (mode_ == Mode::keep) return contains(*domain_, box_, x);
   // x ∈ cl(F) = the complement of R's interior, interior relative to the domain: a bound of R

@@ -81,6 +81,7 @@ void read_options(const json& j, Options& o, const Selectors& selectors) {
   if (j.contains("before"))
     o.before = parse_before_vote(json_in::string(j["before"], "before"), "before");
   if (j.contains("split")) o.split = parse_split(json_in::string(j["split"], "split"), "split");
+  if (j.contains("fallback")) o.fallback = json_in::boolean(j["fallback"], "fallback");
   if (j.contains("agenda_cap")) {
     const std::uint64_t cap = json_in::unsigned_integer(j["agenda_cap"], "agenda_cap");
     if (cap == 0) throw InputError("agenda_cap", "must be at least 1");
@@ -159,11 +160,12 @@ void ScenarioReader::add_point_selector(std::string method, SelectorFactory fact
 
 RestrictionPtr ScenarioReader::read_restriction(const std::shared_ptr<const Domain>& d,
                                                 const json& j, const std::string& field) const {
-  if (!j.is_object() || j.size() != 1 || !(j.contains("keep") || j.contains("forbid")))
+  if (!j.is_object() || j.contains("keep") == j.contains("forbid"))
     throw InputError(field, "expected {\"keep\": {...}} or {\"forbid\": {...}}");
+  json_in::expect_object(j, field, {"keep", "forbid", "soft"});
   const bool keep = j.contains("keep");
   const std::string f = member(field, keep ? "keep" : "forbid");
-  const json& set = j.begin().value();
+  const json& set = j[keep ? "keep" : "forbid"];
   std::string known;
   for (const auto& [k, parser] : kinds_)
     known += (known.empty() ? "" : ", ") + k;
@@ -181,9 +183,10 @@ Scenario ScenarioReader::parse(std::string_view text) const {
 }
 
 Scenario ScenarioReader::read(const json& j) const {
-  json_in::expect_object(j, "",
-                         {"domain", "current", "behaviors", "preference", "vote", "select", "split",
-                          "method", "alternatives", "indifference", "before", "agenda_cap"});
+  json_in::expect_object(
+      j, "",
+      {"domain", "current", "behaviors", "preference", "vote", "select", "split", "method",
+       "alternatives", "indifference", "before", "agenda_cap", "fallback"});
   Scenario s;
   if (!j.contains("domain")) throw InputError("domain", "is required");
   s.domain = read_domain(j["domain"], "domain");
@@ -220,8 +223,16 @@ Scenario ScenarioReader::read(const json& j) const {
       const json& rs = bs[b]["restrict"];
       const std::string rf = member(f, "restrict");
       json_in::expect_array(rs, rf);
-      for (std::size_t r = 0; r < rs.size(); ++r)
+      for (std::size_t r = 0; r < rs.size(); ++r) {
         beh.restrictions.push_back(read_restriction(s.domain, rs[r], element(rf, r)));
+        double w = 0;  // hard
+        if (rs[r].contains("soft")) {
+          w = json_in::number(rs[r]["soft"], member(element(rf, r), "soft"));
+          if (!(w > 0) || !std::isfinite(w))
+            throw InputError(member(element(rf, r), "soft"), "must be a positive weight");
+        }
+        beh.soft.push_back(w);
+      }
     }
     s.behaviors.push_back(std::move(beh));
   }
@@ -274,6 +285,7 @@ ordered_json to_json(const Scenario& s, const Decision& dec) {
                       {"removed", v.removed}});
   out["vetoes"] = std::move(vetoes);
   if (dec.undecided > 0) out["undecided"] = dec.undecided;  // only a paving can leave any
+  if (dec.fallback) out["fallback"] = true;
   return out;
 }
 

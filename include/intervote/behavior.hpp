@@ -16,6 +16,10 @@ struct Behavior {
   std::string name;
   std::vector<Alternative> proposals;
   std::vector<RestrictionPtr> restrictions;
+  // soft[k] > 0: restrictions[k] is soft with that weight, which only the empty-agenda fallback
+  // may violate (fallback.hpp); a missing entry or 0 is hard. Every restriction applies to the
+  // vote either way.
+  std::vector<double> soft = {};
 };
 
 }  // namespace intervote

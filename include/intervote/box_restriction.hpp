@@ -32,6 +32,7 @@ class BoxRestriction final : public Restriction {
   bool admits(const Point& x) const override;
   Verdict classify(const Box& b) const override;
   double clearance(const Domain& d, const Point& x) const override;
+  double violation(const Domain& d, const Point& x) const override;
 
  private:
   std::shared_ptr<const Domain> domain_;

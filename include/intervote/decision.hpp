@@ -41,6 +41,8 @@ struct Decision {
   // Agenda entries that are neither proved non-empty nor proved empty (pieces of a paving that
   // gave no witness point within its budget; kept by default, see PavingOptions).
   std::size_t undecided = 0;
+  // The agenda was empty and the action is the fallback's (Options::fallback).
+  bool fallback = false;
 
   bool locked() const { return !action.has_value(); }
 };

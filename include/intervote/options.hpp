@@ -45,6 +45,8 @@ struct Options {
   Indifference indifference = Indifference::domain;
   BeforeVote before = BeforeVote::none;
   SplitPolicy split = SplitPolicy::pieces;
+  // An empty agenda selects fallback_point() (soft restrictions relaxed) instead of locking.
+  bool fallback = false;
   PreferenceOptions preference;
   VoteOptions vote;
   SelectOptions select;

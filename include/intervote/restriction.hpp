@@ -37,6 +37,11 @@ class Restriction : public std::enable_shared_from_this<Restriction> {
   // probes the 2n axis directions from x with admits() (to 1/1024 of a width), an upper estimate
   // of the Euclidean distance; kinds with geometry override it exactly.
   virtual double clearance(const Domain& d, const Point& x) const;
+  // The converse, for the empty-agenda fallback (fallback.hpp): how far x is from the nearest
+  // admitted point, in normalized distance; 0 when x is admitted, infinity when no admitted point
+  // is found. The default probes the axis directions from x as clearance() does (an upper
+  // estimate); kinds with geometry override it exactly.
+  virtual double violation(const Domain& d, const Point& x) const;
   // How finely a region under this restriction is paved when no exact algebra applies (a
   // paving under several restrictions takes the finest tolerance and the largest budgets).
   virtual PavingOptions paving() const { return {}; }

@@ -1,0 +1,104 @@
+#include "intervote/fallback.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "intervote/box_region.hpp"
+#include "intervote/propose.hpp"
+
+namespace intervote {
+
+namespace {
+
+struct Soft {
+  const Restriction* restriction;
+  double weight;
+};
+
+}  // namespace
+
+std::optional<Point> fallback_point(const std::shared_ptr<const Domain>& domain,
+                                    const std::vector<Behavior>& behaviors,
+                                    const std::optional<Point>& current) {
+  const Domain& d = *domain;
+  Box all(d.size());
+  for (std::size_t i = 0; i < d.size(); ++i)
+    all[i] = {d[i].min, d[i].max};
+  RegionPtr region = std::make_shared<BoxRegion>(domain, all);
+  std::vector<Soft> soft;
+  for (const Behavior& b : behaviors)
+    for (std::size_t k = 0; k < b.restrictions.size(); ++k) {
+      const double w = k < b.soft.size() ? b.soft[k] : 0.0;
+      if (w > 0)
+        soft.push_back({b.restrictions[k].get(), w});
+      else
+        region = b.restrictions[k]->apply(region);
+    }
+  if (region->empty()) return std::nullopt;
+
+  auto cost = [&](const Point& x) {
+    double c = 0;
+    for (const Soft& s : soft)
+      c = std::max(c, s.weight * s.restriction->violation(d, x));
+    return c;
+  };
+  auto away = [&](const Point& x) { return current ? normalized_distance(d, x, *current) : 0.0; };
+  std::optional<Point> best;
+  double best_cost = 0, best_away = 0;
+  auto consider = [&](const Point& x) {
+    if (!region->contains(x)) return false;
+    const double c = cost(x), a = away(x);
+    if (best && !(c < best_cost || (c == best_cost && a < best_away))) return false;
+    best = x;
+    best_cost = c;
+    best_away = a;
+    return true;
+  };
+
+  const RegionList cells = region->cells();
+  const double per_cell = 20000.0 / static_cast<double>(std::max<std::size_t>(cells.size(), 1));
+  const int grid = std::clamp(
+      static_cast<int>(std::floor(std::pow(per_cell, 1.0 / static_cast<double>(d.size())))), 2, 9);
+  if (current) consider(*current);
+  for (const RegionPtr& cell : cells) {
+    const Box h = cell->hull();
+    consider(midpoint(d, h));
+    std::vector<int> at(d.size(), 0);
+    Point p(d.size());
+    for (bool more = true; more;) {
+      for (std::size_t i = 0; i < d.size(); ++i) {
+        const double t = static_cast<double>(at[i]) / (grid - 1);
+        p[i] = h[i].degenerate() ? h[i].lo : wrap(d[i], h[i].lo + t * width(d[i], h[i]));
+      }
+      consider(p);
+      more = false;
+      for (std::size_t i = d.size(); i-- > 0;) {
+        if (h[i].degenerate() || ++at[i] == grid) {
+          at[i] = 0;
+          continue;
+        }
+        more = true;
+        break;
+      }
+    }
+  }
+  if (!best) return median_point(*region);
+  // Compass search from the best grid point: steps from 1/16 of each width down to 2^-40.
+  for (double step = 1.0 / 16; step > 0x1.0p-40; step /= 2) {
+    for (bool improved = true; improved;) {
+      improved = false;
+      for (std::size_t i = 0; i < d.size(); ++i)
+        for (const double sign : {-1.0, 1.0}) {
+          Point q = *best;
+          const double v = q[i] + sign * step * d[i].width();
+          q[i] = d[i].circular ? wrap(d[i], v) : std::clamp(v, d[i].min, d[i].max);
+          const double before = best_cost;
+          if (consider(q) && best_cost < before) improved = true;
+        }
+    }
+  }
+  return best;
+}
+
+}  // namespace intervote
