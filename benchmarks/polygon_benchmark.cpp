@@ -1,13 +1,13 @@
 // The cost of an exact polygon restriction (intervote::cgal, Polygon_set_2 on Epeck) against a box
 // restriction: one restriction applied to one box alternative, and one paper-sized decision
-// (speed [0, 3] x heading [0, 360), GoFast, TowardGoal, Inertia, 3 AvoidObstacle) with the
-// obstacles forbidden as boxes, as the same boxes given as polygons, and as hexagons.
+// (paper_situation.hpp: speed [0, 3] x heading [0, 360), GoFast, TowardGoal, Inertia, 3
+// AvoidObstacle) with the obstacles forbidden as boxes, as the same boxes given as polygons, and
+// as hexagons. solver_benchmark.cpp compares every restriction kind.
 
 #include <benchmark/benchmark.h>
 
-#include <cmath>
+#include <array>
 #include <memory>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -15,18 +15,17 @@
 #include "intervote/box_region.hpp"
 #include "intervote/box_restriction.hpp"
 #include "intervote/cgal/polygon_restriction.hpp"
-#include "intervote/random.hpp"
+#include "paper_situation.hpp"
 
 namespace {
 
 namespace iv = intervote;
 using iv::cgal::PolygonRestriction;
 using Ring = PolygonRestriction::Ring;
+using iv::bench::Situation;
 
 const std::shared_ptr<const iv::Domain>& motion() {
-  static const auto d = std::make_shared<const iv::Domain>(
-      std::vector<iv::Component>{{"speed", 0.0, 3.0, false}, {"heading", 0.0, 360.0, true}});
-  return d;
+  return iv::bench::paper_domain();
 }
 
 // The hexagon of the tests: [1, 2] x [30, 60] with two triangles of height 0.5 (area 45).
@@ -93,91 +92,36 @@ BENCHMARK(BM_ApplyHexagonForbidThenSummarise);
 
 enum class Obstacle { box, box_as_polygon, hexagon };
 
-double wrap_degrees(double x) {
-  x = std::fmod(x, 360.0);
-  return x < 0.0 ? x + 360.0 : x;
-}
-
-iv::Alternative alt(const std::vector<std::pair<std::string, iv::Interval>>& bounds) {
-  return iv::Alternative::from_bounds(*motion(), bounds);
-}
-
-struct Situation {
-  std::vector<iv::Behavior> behaviors;
-  iv::Point current;
-};
-
+// The paper's situations (paper_situation.hpp), each obstacle forbidden in the given form.
 std::vector<Situation> situations(Obstacle kind) {
-  iv::Rng rng(2011);
-  std::vector<Situation> out;
-  for (int s = 0; s < 8; ++s) {
-    const double speed = rng.uniform(0.5, 2.5), heading = rng.uniform(0.0, 360.0);
-    const double goal = rng.uniform(0.0, 360.0);
-    Situation sit;
-    sit.current = {speed, heading};
-    sit.behaviors.push_back({"GoFast", {alt({{"speed", {1.0, 3.0}}})}, {}});
-    sit.behaviors.push_back(
-        {"TowardGoal",
-         {alt({{"speed", {speed, speed}},
-               {"heading", {wrap_degrees(goal - 10), wrap_degrees(goal + 10)}}})},
-         {}});
-    sit.behaviors.push_back(
-        {"Inertia",
-         {alt({{"speed", {std::max(0.0, speed - 0.1), std::min(3.0, speed + 0.1)}},
-               {"heading", {wrap_degrees(heading - 5), wrap_degrees(heading + 5)}}})},
-         {}});
-    for (int k = 0; k < 3; ++k) {
-      const double bearing = rng.uniform(0.0, 360.0), near = rng.uniform(0.5, 2.0);
-      const double half = std::atan2(0.5, near) * 180.0 / std::numbers::pi + 5.0;
-      iv::Behavior avoid{
-          "AvoidObstacle" + std::to_string(k),
-          {alt({{"speed", {0.0, speed}},
-                {"heading", {wrap_degrees(bearing + half), wrap_degrees(bearing + half + 60)}}})},
-          {}};
-      // Headings as polygon coordinates unrolled from the bearing: the restriction maps them.
-      const double lo = bearing - half, hi = bearing + half;
-      if (kind == Obstacle::box) {
-        avoid.restrictions.push_back(iv::BoxRestriction::from_bounds(
-            motion(), {{"heading", {wrap_degrees(lo), wrap_degrees(hi)}}, {"speed", {near, 3.0}}},
-            iv::BoxRestriction::Mode::forbid));
-      } else if (kind == Obstacle::box_as_polygon) {
-        avoid.restrictions.push_back(std::make_shared<PolygonRestriction>(
-            motion(), std::array<std::string, 2>{"speed", "heading"},
-            Ring{{near, lo}, {3, lo}, {3, hi}, {near, hi}}, std::vector<Ring>{},
-            PolygonRestriction::Mode::forbid));
-      } else {
+  return iv::bench::make_situations(
+      false, [kind](const iv::bench::Obstacle& o) -> iv::RestrictionPtr {
+        if (kind == Obstacle::box) return iv::bench::sector_box(o);
+        // Headings as polygon coordinates unrolled from the bearing: the restriction maps them.
+        const double lo = o.bearing - o.half, hi = o.bearing + o.half, near = o.near;
+        if (kind == Obstacle::box_as_polygon)
+          return std::make_shared<PolygonRestriction>(
+              motion(), std::array<std::string, 2>{"speed", "heading"},
+              Ring{{near, lo}, {3, lo}, {3, hi}, {near, hi}}, std::vector<Ring>{},
+              PolygonRestriction::Mode::forbid);
         // The coupled set: the sector narrows as the speed grows past the obstacle.
-        avoid.restrictions.push_back(std::make_shared<PolygonRestriction>(
+        return std::make_shared<PolygonRestriction>(
             motion(), std::array<std::string, 2>{"speed", "heading"},
-            Ring{{near, bearing - 0.6 * half},
+            Ring{{near, o.bearing - 0.6 * o.half},
                  {near + 0.3, lo},
-                 {3, bearing - half / 2},
-                 {3, bearing + half / 2},
+                 {3, o.bearing - o.half / 2},
+                 {3, o.bearing + o.half / 2},
                  {near + 0.3, hi},
-                 {near, bearing + 0.6 * half}},
-            std::vector<Ring>{}, PolygonRestriction::Mode::forbid));
-      }
-      sit.behaviors.push_back(std::move(avoid));
-    }
-    out.push_back(std::move(sit));
-  }
-  return out;
+                 {near, o.bearing + 0.6 * o.half}},
+            std::vector<Ring>{}, PolygonRestriction::Mode::forbid);
+      });
 }
 
 void BM_Decide(benchmark::State& state, Obstacle kind) {
   const std::vector<Situation> sits = situations(kind);
   const iv::ActionSelector selector(motion(), iv::preset("median-after"));
-  double agenda = 0;
-  for (const Situation& s : sits)
-    agenda += static_cast<double>(selector.decide(s.behaviors, s.current).agenda.size());
-  state.counters["agenda"] = agenda / static_cast<double>(sits.size());
-  std::size_t i = 0;
-  std::uint64_t seed = 0;
-  for (auto _ : state) {
-    iv::Decision d = selector.decide(sits[i].behaviors, sits[i].current, seed++);
-    benchmark::DoNotOptimize(d);
-    i = (i + 1) % sits.size();
-  }
+  iv::bench::report_agenda(state, selector, sits);
+  iv::bench::time_decisions(state, selector, sits);
 }
 BENCHMARK_CAPTURE(BM_Decide, box, Obstacle::box);
 BENCHMARK_CAPTURE(BM_Decide, box_as_polygon, Obstacle::box_as_polygon);
