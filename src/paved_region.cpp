@@ -4,6 +4,7 @@
 #include <cmath>
 #include <deque>
 
+#include "intervote/box_region.hpp"
 #include "intervote/box_restriction.hpp"
 #include "intervote/connected.hpp"
 #include "intervote/error.hpp"
@@ -59,6 +60,12 @@ std::pair<Interval, Interval> halves(const Component& c, const Interval& v) {
 RegionPtr Region::constrain(const std::shared_ptr<const Restriction>& r) const {
   RegionPtr self = shared_self();
   if (!self) throw Error("Region::constrain: the region must be owned by a std::shared_ptr");
+  // A restriction proved to hold on the whole hull leaves the region as it is; one proved to
+  // miss the hull empties it: no paving either way.
+  if (empty()) return self;
+  const Verdict v = r->classify(hull());
+  if (v == Verdict::inside) return self;
+  if (v == Verdict::outside) return std::make_shared<BoxRegion>(domain_ptr(), BoxList{});
   return std::make_shared<PavedRegion>(std::move(self), std::vector<RestrictionPtr>{r});
 }
 
@@ -102,57 +109,59 @@ Verdict PavedRegion::judge(const Box& b) const {
   return all_inside ? Verdict::inside : Verdict::boundary;
 }
 
-Verdict PavedRegion::snap_to_face(Box& b) const {
-  // A boundary cell whose set lies on one of its faces (a restriction's bound on the cell's
-  // edge: the set only touches the cell) becomes that face, so that the hull does not grow by
-  // a cell. Certified for the set's points with double coordinates: the rest of the cell,
-  // from the next double on, is proved outside.
-  const Domain& d = domain();
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    const Interval v = b[i];
-    if (!(v.lo < v.hi)) continue;  // degenerate, or an arc through the seam
-    b[i] = {std::nextafter(v.lo, v.hi), v.hi};
-    if (judge(b) == Verdict::outside) {
-      b[i] = {v.lo, v.lo};
-      continue;
-    }
-    b[i] = {v.lo, std::nextafter(v.hi, v.lo)};
-    // A face at the seam is stored at the circle's min (arcs start in [min, max)).
-    const double face = d[i].circular && v.hi == d[i].max ? d[i].min : v.hi;
-    b[i] = judge(b) == Verdict::outside ? Interval{face, face} : v;
-  }
-  return judge(b);
-}
-
 void PavedRegion::settle(Box b) {
-  const Verdict s = snap_to_face(b);
-  if (s != Verdict::boundary) {
-    if (s == Verdict::inside) cells_.push_back({std::move(b), true});
-    return;
-  }
-  // The set may touch the cell along several faces (the corner of a forbidden box): when the
-  // open cell is proved outside, the cell is replaced by its faces, each settled in turn (a
-  // face has one dimension less, so this ends).
+  // A boundary cell at the finest level. When the set meets the open cell, it stays as it is
+  // (one classification). Otherwise the set lies on the cell's faces (a restriction's bound on
+  // the cell's edge: it only touches the cell), and the cell becomes those faces, so that the
+  // hull does not grow by a cell. Certified for the set's points with double coordinates: the
+  // open cell runs from the next double on.
   const Domain& d = domain();
+  const auto after = [](double x, double toward) { return std::nextafter(x, toward); };
   Box open = b;
   bool has_inside = false;
   for (std::size_t i = 0; i < d.size(); ++i) {
-    if (!(b[i].lo < b[i].hi)) continue;
-    const double lo = std::nextafter(b[i].lo, b[i].hi), hi = std::nextafter(b[i].hi, b[i].lo);
+    if (!(b[i].lo < b[i].hi)) continue;  // degenerate, or an arc through the seam
+    const double lo = after(b[i].lo, b[i].hi), hi = after(b[i].hi, b[i].lo);
     if (!(lo <= hi)) continue;
     open[i] = {lo, hi};
     has_inside = true;
   }
   if (!has_inside || judge(open) != Verdict::outside) {
-    cells_.push_back({std::move(b), false});
+    const Verdict v = has_inside ? Verdict::boundary : judge(b);
+    if (v != Verdict::outside) cells_.push_back({std::move(b), v == Verdict::inside});
     return;
   }
+  // A face at the seam is stored at the circle's min (arcs start in [min, max)).
+  const auto upper = [&](std::size_t i) {
+    return d[i].circular && b[i].hi == d[i].max ? d[i].min : b[i].hi;
+  };
+  const auto take = [&](Box face) {
+    const Verdict v = judge(face);
+    if (v == Verdict::inside) cells_.push_back({std::move(face), true});
+    if (v == Verdict::boundary) settle(std::move(face));  // a face has a dimension less: ends
+  };
+  // One face holds the set when the rest of the cell, from the next double on, is outside.
   for (std::size_t i = 0; i < d.size(); ++i) {
     if (!(b[i].lo < b[i].hi)) continue;
-    for (double end : {b[i].lo, d[i].circular && b[i].hi == d[i].max ? d[i].min : b[i].hi}) {
+    Box rest = b;
+    rest[i] = {after(b[i].lo, b[i].hi), b[i].hi};
+    if (judge(rest) == Verdict::outside) {
+      rest[i] = {b[i].lo, b[i].lo};
+      return take(std::move(rest));
+    }
+    rest[i] = {b[i].lo, after(b[i].hi, b[i].lo)};
+    if (judge(rest) == Verdict::outside) {
+      rest[i] = {upper(i), upper(i)};
+      return take(std::move(rest));
+    }
+  }
+  // Several faces (the corner of a forbidden box): each in turn.
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (!(b[i].lo < b[i].hi)) continue;
+    for (double end : {b[i].lo, upper(i)}) {
       Box face = b;
       face[i] = {end, end};
-      settle(std::move(face));
+      take(std::move(face));
     }
   }
 }
@@ -332,6 +341,9 @@ RegionPtr PavedRegion::forbid(const Box& r) const {
 }
 
 RegionPtr PavedRegion::constrain(const RestrictionPtr& r) const {
+  if (cells_.empty()) return shared_self();
+  const Verdict v = r->classify(hull());
+  if (v == Verdict::outside) return std::make_shared<BoxRegion>(domain_ptr(), BoxList{});
   // Refine this paving rather than pave the base again.
   std::vector<RestrictionPtr> all = constraints_;
   all.push_back(r);

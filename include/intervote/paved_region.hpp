@@ -56,7 +56,6 @@ class PavedRegion final : public Region {
   void pave(std::vector<Box> start);
   void split_into_pieces();
   Verdict judge(const Box& b) const;
-  Verdict snap_to_face(Box& b) const;
   void settle(Box b);
 
   RegionPtr base_;

@@ -199,7 +199,7 @@ TEST(NonlinearCrossPath, RegionsPiecesAndMeasureAgree) {
     }
     if (::testing::Test::HasFailure()) break;
   }
-  EXPECT_GT(paved, 400);
+  EXPECT_GT(paved, 250);  // the others: a restriction proved to hold on the whole hull
   EXPECT_GT(split, 40);
   EXPECT_GT(thin, 5);
   std::cout << compared << " scenarios, " << paved << " paved regions, " << split << " split, "
