@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "intervote/box_region.hpp"
 #include "intervote/error.hpp"
@@ -205,11 +206,23 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
     return out;
   }
 
-  // 6. select a point inside the exact winning region
-  const AgendaItem& w = out.agenda[*out.winner];
-  const SelectionContext ctx{*w.region, w.hull, w.behavior, proposed.preferred,
-                             current,   pref,   behaviors};
-  out.action = selector_->select(ctx, rng);
+  // 6. select a point inside the exact winning region. An undecided winner (a paved piece in
+  // which no point was found: perhaps empty) where the selector finds no point either yields to
+  // the next best score, by the same tie-break, until a point is found.
+  const std::optional<std::size_t> first = out.winner;
+  std::vector<double> left = out.scores;
+  const double out_of_running = rule_->lower_wins() ? std::numeric_limits<double>::infinity()
+                                                    : -std::numeric_limits<double>::infinity();
+  for (std::size_t tried = 1;; ++tried) {
+    const AgendaItem& w = out.agenda[*out.winner];
+    const SelectionContext ctx{*w.region, w.hull, w.behavior, proposed.preferred,
+                               current,   pref,   behaviors};
+    out.action = selector_->select(ctx, rng);
+    if (out.action || w.region->undecided() == 0 || tried == n) break;
+    left[*out.winner] = out_of_running;
+    out.winner = pick_winner(left, rule_->lower_wins(), options_.vote.tiebreak, rng);
+  }
+  if (!out.action) out.winner = first;
   return out;
 }
 

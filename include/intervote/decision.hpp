@@ -35,6 +35,8 @@ struct Decision {
   std::vector<Ballot> ballots;                // one per behaviour, in behaviour order
   std::vector<std::vector<double>> measures;  // measures[b][i]: behaviour b's measure of item i
   std::vector<double> scores;                 // scores[i] belongs to agenda[i]
+  // The best score (by the tie-break among equals); when it is an undecided piece in which no
+  // point is found, the next best that gives one (the action's entry).
   std::optional<std::size_t> winner;
   std::optional<Point> action;
   std::vector<Veto> vetoes;  // one per restriction, in application order

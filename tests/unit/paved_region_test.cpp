@@ -191,4 +191,38 @@ TEST(PavedRegion, DecisionWithADiscRestriction) {
   EXPECT_EQ(*again.action, *dec.action);
 }
 
+// Decides nothing where x < 0 (boundary, admits nothing), holds everywhere else.
+class UndecidableLeft final : public Restriction {
+ public:
+  std::string_view kind() const override { return "undecidable-left"; }
+  RegionPtr apply(const RegionPtr& region) const override {
+    return region->constrain(shared_from_this());
+  }
+  bool admits(const Point& x) const override { return x[0] >= 0; }
+  Verdict classify(const Box& b) const override {
+    return b[0].lo >= 0 ? Verdict::inside : Verdict::boundary;
+  }
+};
+
+// The best score is an undecided piece (no point found in it): the action comes from the next
+// best entry. A's entry [-2, -1] and B's [1, 2] tie at 3 points; the first tie-break picks A's,
+// which yields to B's.
+TEST(PavedRegion, AnUndecidedWinnerWithoutAPointYieldsToTheNextBest) {
+  const auto d = plane();
+  const auto r = std::make_shared<UndecidableLeft>();
+  const std::vector<Behavior> behaviors{
+      {"A", {Alternative::from_bounds(*d, {{"x", {-2, -1}}, {"y", {0, 1}}})}, {r}},
+      {"B", {Alternative::from_bounds(*d, {{"x", {1, 2}}, {"y", {0, 1}}})}, {}}};
+  Options o;
+  o.vote.tiebreak = TieBreak::first;
+  const Decision dec = ActionSelector(d, o).decide(behaviors);
+  ASSERT_EQ(dec.agenda.size(), 2u);
+  EXPECT_EQ(dec.scores, (std::vector<double>{3, 3}));
+  EXPECT_EQ(dec.undecided, 1u);
+  ASSERT_TRUE(dec.action.has_value());
+  EXPECT_EQ(dec.winner, 1u);
+  EXPECT_GE((*dec.action)[0], 1.0);
+  EXPECT_LE((*dec.action)[0], 2.0);
+}
+
 }  // namespace
