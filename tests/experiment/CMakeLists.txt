@@ -18,3 +18,14 @@ experiment_test(test_experiment_plot plot_test.cpp)
 target_compile_definitions(test_experiment_plot PRIVATE
   INTERVOTE_PYTHON="${INTERVOTE_PYTHON}"
   INTERVOTE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/benchmarks/plot_experiment.py")
+
+# The runner and the store through the real simulator: jobs, shards, resume.
+experiment_test(test_experiment_sim_runner sim_runner_test.cpp)
+target_link_libraries(test_experiment_sim_runner PRIVATE intervote::sim)
+
+# A small experiment end to end through the binary, the SQLite file, CSV export and the plot
+# script (what scripts/run does, on a few runs).
+add_test(NAME experiment_end_to_end
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end.sh $<TARGET_FILE:intervote>
+                 ${INTERVOTE_PYTHON} ${PROJECT_SOURCE_DIR}/benchmarks/plot_experiment.py)
+set_tests_properties(experiment_end_to_end PROPERTIES TIMEOUT 120)
