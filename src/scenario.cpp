@@ -69,55 +69,6 @@ Point read_current(const Domain& d, const json& j, const std::string& field) {
   return p;
 }
 
-using Selectors = std::map<std::string, ScenarioReader::SelectorFactory, std::less<>>;
-
-void read_options(const json& j, Options& o, const Selectors& selectors) {
-  if (j.contains("alternatives"))
-    o.alternatives =
-        parse_alternative_form(json_in::string(j["alternatives"], "alternatives"), "alternatives");
-  if (j.contains("indifference"))
-    o.indifference =
-        parse_indifference(json_in::string(j["indifference"], "indifference"), "indifference");
-  if (j.contains("before"))
-    o.before = parse_before_vote(json_in::string(j["before"], "before"), "before");
-  if (j.contains("split")) o.split = parse_split(json_in::string(j["split"], "split"), "split");
-  if (j.contains("fallback")) o.fallback = json_in::boolean(j["fallback"], "fallback");
-  if (j.contains("agenda_cap")) {
-    const std::uint64_t cap = json_in::unsigned_integer(j["agenda_cap"], "agenda_cap");
-    if (cap == 0) throw InputError("agenda_cap", "must be at least 1");
-    o.agenda_cap = static_cast<std::size_t>(cap);
-  }
-  if (j.contains("preference")) {
-    const json& p = j["preference"];
-    json_in::expect_object(p, "preference", {"measure", "combine", "scale"});
-    if (p.contains("measure"))
-      o.preference.measure =
-          parse_measure(json_in::string(p["measure"], "preference.measure"), "preference.measure");
-    if (p.contains("combine"))
-      o.preference.combine =
-          parse_combine(json_in::string(p["combine"], "preference.combine"), "preference.combine");
-    if (p.contains("scale"))
-      o.preference.scale =
-          parse_scale(json_in::string(p["scale"], "preference.scale"), "preference.scale");
-  }
-  if (j.contains("vote")) o.vote = read_vote_options(j["vote"], "vote", o.vote);
-  if (j.contains("select")) {
-    const json& s = j["select"];
-    json_in::expect_object(s, "select", {"method", "sigma", "budget"});
-    if (s.contains("method")) o.select.method = json_in::string(s["method"], "select.method");
-    if (s.contains("sigma")) o.select.sigma = json_in::number(s["sigma"], "select.sigma");
-    if (s.contains("budget")) {
-      const std::uint64_t b = json_in::unsigned_integer(s["budget"], "select.budget");
-      if (b < 1 || b > 1000000000) throw InputError("select.budget", "must be in [1, 1e9]");
-      o.select.budget = static_cast<int>(b);
-    }
-    if (auto it = selectors.find(o.select.method); it != selectors.end())
-      o.select.custom = it->second(o.select, "select");
-    else
-      make_point_selector(o.select, "select");  // an unknown method names its field
-  }
-}
-
 }  // namespace
 
 VoteOptions read_vote_options(const json& v, const std::string& field, VoteOptions o) {
@@ -148,6 +99,53 @@ ScenarioReader::ScenarioReader() {
                              keep ? BoxRestriction::Mode::keep : BoxRestriction::Mode::forbid,
                              field);
                        });
+}
+
+Options ScenarioReader::read_options(const json& j, const std::string& field, Options o) const {
+  auto f = [&](const char* key) { return field.empty() ? std::string(key) : member(field, key); };
+  auto text = [&](const char* key) { return json_in::string(j[key], f(key)); };
+  if (j.contains("alternatives"))
+    o.alternatives = parse_alternative_form(text("alternatives"), f("alternatives"));
+  if (j.contains("indifference"))
+    o.indifference = parse_indifference(text("indifference"), f("indifference"));
+  if (j.contains("before")) o.before = parse_before_vote(text("before"), f("before"));
+  if (j.contains("split")) o.split = parse_split(text("split"), f("split"));
+  if (j.contains("fallback")) o.fallback = json_in::boolean(j["fallback"], f("fallback"));
+  if (j.contains("agenda_cap")) {
+    const std::uint64_t cap = json_in::unsigned_integer(j["agenda_cap"], f("agenda_cap"));
+    if (cap == 0) throw InputError(f("agenda_cap"), "must be at least 1");
+    o.agenda_cap = static_cast<std::size_t>(cap);
+  }
+  if (j.contains("preference")) {
+    const json& p = j["preference"];
+    const std::string pf = f("preference");
+    json_in::expect_object(p, pf, {"measure", "combine", "scale"});
+    auto ptext = [&](const char* key) { return json_in::string(p[key], member(pf, key)); };
+    if (p.contains("measure"))
+      o.preference.measure = parse_measure(ptext("measure"), member(pf, "measure"));
+    if (p.contains("combine"))
+      o.preference.combine = parse_combine(ptext("combine"), member(pf, "combine"));
+    if (p.contains("scale")) o.preference.scale = parse_scale(ptext("scale"), member(pf, "scale"));
+  }
+  if (j.contains("vote")) o.vote = read_vote_options(j["vote"], f("vote"), o.vote);
+  if (j.contains("select")) {
+    const json& sel = j["select"];
+    const std::string sf = f("select");
+    json_in::expect_object(sel, sf, {"method", "sigma", "budget"});
+    if (sel.contains("method"))
+      o.select.method = json_in::string(sel["method"], member(sf, "method"));
+    if (sel.contains("sigma")) o.select.sigma = json_in::number(sel["sigma"], member(sf, "sigma"));
+    if (sel.contains("budget")) {
+      const std::uint64_t b = json_in::unsigned_integer(sel["budget"], member(sf, "budget"));
+      if (b < 1 || b > 1000000000) throw InputError(member(sf, "budget"), "must be in [1, 1e9]");
+      o.select.budget = static_cast<int>(b);
+    }
+    if (auto it = selectors_.find(o.select.method); it != selectors_.end())
+      o.select.custom = it->second(o.select, sf);
+    else
+      make_point_selector(o.select, sf);  // an unknown method names its field
+  }
+  return o;
 }
 
 void ScenarioReader::add_restriction_kind(std::string key, RestrictionParser parser) {
@@ -192,7 +190,7 @@ Scenario ScenarioReader::read(const json& j) const {
   s.domain = read_domain(j["domain"], "domain");
   const Domain& d = *s.domain;
   if (j.contains("method")) s.options = preset(json_in::string(j["method"], "method"), "method");
-  read_options(j, s.options, selectors_);
+  s.options = read_options(j, "", s.options);
   if (j.contains("current")) s.current = read_current(d, j["current"], "current");
 
   if (!j.contains("behaviors")) throw InputError("behaviors", "is required");

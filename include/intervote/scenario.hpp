@@ -44,6 +44,11 @@ class ScenarioReader {
   // Throws InputError naming the offending field.
   Scenario read(const nlohmann::json& j) const;
   Scenario parse(std::string_view text) const;
+  // The option keys of a scenario (alternatives, indifference, before, split, fallback,
+  // agenda_cap, preference, vote, select) found in j, over `base`; other keys are the caller's.
+  // Errors name `field.key` (`key` when field is empty). A select.method registered with
+  // add_point_selector is built here.
+  Options read_options(const nlohmann::json& j, const std::string& field, Options base) const;
 
  private:
   RestrictionPtr read_restriction(const std::shared_ptr<const Domain>& d, const nlohmann::json& j,

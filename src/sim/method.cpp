@@ -30,54 +30,6 @@ bool is_builtin(std::string_view name) {
   return false;
 }
 
-// The core's option keys of a scenario file (docs/scenario-format.md), over `o`.
-void read_core_options(const json& j, const std::string& field, Options& o) {
-  auto f = [&](const char* key) { return member(field, key); };
-  auto text = [&](const char* key) { return json_in::string(j[key], f(key)); };
-  if (j.contains("alternatives"))
-    o.alternatives = parse_alternative_form(text("alternatives"), f("alternatives"));
-  if (j.contains("indifference"))
-    o.indifference = parse_indifference(text("indifference"), f("indifference"));
-  if (j.contains("before")) o.before = parse_before_vote(text("before"), f("before"));
-  if (j.contains("split")) o.split = parse_split(text("split"), f("split"));
-  if (j.contains("agenda_cap")) {
-    const std::uint64_t cap = json_in::unsigned_integer(j["agenda_cap"], f("agenda_cap"));
-    if (cap == 0) throw InputError(f("agenda_cap"), "must be at least 1");
-    o.agenda_cap = static_cast<std::size_t>(cap);
-  }
-  if (j.contains("preference")) {
-    const json& p = j["preference"];
-    const std::string pf = f("preference");
-    json_in::expect_object(p, pf, {"measure", "combine", "scale"});
-    auto ptext = [&](const char* key) { return json_in::string(p[key], member(pf, key)); };
-    if (p.contains("measure"))
-      o.preference.measure = parse_measure(ptext("measure"), member(pf, "measure"));
-    if (p.contains("combine"))
-      o.preference.combine = parse_combine(ptext("combine"), member(pf, "combine"));
-    if (p.contains("scale")) o.preference.scale = parse_scale(ptext("scale"), member(pf, "scale"));
-  }
-  if (j.contains("vote")) {
-    // The episode seeds every decision itself (one seed a step, from the run's seed).
-    if (j["vote"].is_object() && j["vote"].contains("seed"))
-      throw InputError(member(f("vote"), "seed"),
-                       "is set by the episode, one a step from the run's seed");
-    o.vote = read_vote_options(j["vote"], f("vote"), o.vote);
-  }
-  if (j.contains("select")) {
-    const json& s = j["select"];
-    const std::string sf = f("select");
-    json_in::expect_object(s, sf, {"method", "sigma", "budget"});
-    if (s.contains("method")) o.select.method = json_in::string(s["method"], member(sf, "method"));
-    if (s.contains("sigma")) o.select.sigma = json_in::number(s["sigma"], member(sf, "sigma"));
-    if (s.contains("budget")) {
-      const std::uint64_t b = json_in::unsigned_integer(s["budget"], member(sf, "budget"));
-      if (b < 1 || b > 1000000000) throw InputError(member(sf, "budget"), "must be in [1, 1e9]");
-      o.select.budget = static_cast<int>(b);
-    }
-    make_point_selector(o.select, sf);  // an unknown method or a bad sigma names its field
-  }
-}
-
 }  // namespace
 
 std::vector<std::string> paper_method_names() {
@@ -122,9 +74,10 @@ void require_available(const Method& m) {
 
 Method read_method(const json& j, const std::string& field) {
   if (j.is_string()) return method_by_name(j.get<std::string>(), field);
-  json_in::expect_object(j, field,
-                         {"name", "preset", "restriction", "avoid", "alternatives", "indifference",
-                          "before", "split", "agenda_cap", "preference", "vote", "select"});
+  json_in::expect_object(
+      j, field,
+      {"name", "preset", "restriction", "avoid", "alternatives", "indifference", "before", "split",
+       "fallback", "agenda_cap", "preference", "vote", "select"});
   auto f = [&](const char* key) { return member(field, key); };
   if (!j.contains("name")) throw InputError(f("name"), "is required");
   const std::string name = json_in::string(j["name"], f("name"));
@@ -138,7 +91,11 @@ Method read_method(const json& j, const std::string& field) {
                                            f("restriction"));
   if (j.contains("avoid"))
     m.avoid = parse_avoid_proposals(json_in::string(j["avoid"], f("avoid")), f("avoid"));
-  read_core_options(j, field, m.options);
+  // The episode seeds every decision itself (one seed a step, from the run's seed).
+  if (j.contains("vote") && j["vote"].is_object() && j["vote"].contains("seed"))
+    throw InputError(member(f("vote"), "seed"),
+                     "is set by the episode, one a step from the run's seed");
+  m.options = ScenarioReader{}.read_options(j, field, m.options);
   return m;
 }
 
@@ -170,6 +127,7 @@ nlohmann::ordered_json to_json(const Method& m) {
   j["indifference"] = to_string(o.indifference);
   j["before"] = to_string(o.before);
   j["split"] = to_string(o.split);
+  j["fallback"] = o.fallback;
   j["agenda_cap"] = o.agenda_cap;
   j["preference"] = {{"measure", to_string(o.preference.measure)},
                      {"combine", to_string(o.preference.combine)},

@@ -140,6 +140,14 @@ TEST(sim_method, WrittenMethodOverridesItsPreset) {
   // A preset's avoid carries over.
   EXPECT_EQ(read_method(json::parse(R"({"name": "x", "preset": "no-indiff-2"})")).avoid,
             intervote::sim::AvoidProposals::bounds);
+  // The rules, clone policies and the fallback of the core, by name.
+  const Method rules = read_method(json::parse(
+      R"({"name": "schulze-best", "preset": "median-after",
+          "vote": {"rule": "schulze", "clones": "best"}, "fallback": true})"));
+  EXPECT_EQ(rules.options.vote.rule, "schulze");
+  EXPECT_EQ(rules.options.vote.clones, intervote::Clones::best);
+  EXPECT_TRUE(rules.options.fallback);
+  EXPECT_EQ(to_json(read_method(json(to_json(rules)))), to_json(rules));
   // Without a preset: the core's defaults.
   const Method bare = read_method(json::parse(R"({"name": "bare"})"));
   EXPECT_EQ(to_json(bare).at("preference").at("measure"), "hausdorff");
