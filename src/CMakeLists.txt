@@ -3,6 +3,11 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
 
 add_library(intervote_core
   action_selector.cpp
+  arbiters/context_steering.cpp
+  arbiters/damn.cpp
+  arbiters/fusion.cpp
+  arbiters/make_arbiter.cpp
+  arbiters/priority.cpp
   alternative.cpp
   ballot.cpp
   ballot_file.cpp
@@ -13,6 +18,7 @@ add_library(intervote_core
   connected.cpp
   domain.cpp
   fallback.cpp
+  feasible.cpp
   interval.cpp
   inverse_borda.cpp
   json_input.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "intervote/arbiter.hpp"
 #include "intervote/box_region.hpp"
 #include "intervote/error.hpp"
 #include "intervote/fallback.hpp"
@@ -22,6 +23,7 @@ ActionSelector::ActionSelector(std::shared_ptr<const Domain> domain, Options opt
       selector_(options_.select.custom ? options_.select.custom
                                        : make_point_selector(options_.select)) {
   if (!domain_ || domain_->size() == 0) throw InputError("domain", "needs at least one component");
+  if (!options_.baseline.empty()) arbiter_ = make_arbiter(options_.baseline);
   if (options_.agenda_cap == 0) throw InputError("agenda_cap", "must be at least 1");
 }
 
@@ -69,6 +71,10 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
   check_input(d, behaviors, current);
   Rng rng(seed);
   Decision out;
+  if (arbiter_) {  // a baseline: no agenda, no vote
+    out.action = arbiter_->decide(domain_, behaviors, current);
+    return out;
+  }
 
   // 1. propose
   Proposals proposed = propose(d, behaviors, options_.alternatives, options_.indifference, current);

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "intervote/box_region.hpp"
+#include "intervote/feasible.hpp"
 #include "intervote/propose.hpp"
 
 namespace intervote {
@@ -22,20 +22,12 @@ std::optional<Point> fallback_point(const std::shared_ptr<const Domain>& domain,
                                     const std::vector<Behavior>& behaviors,
                                     const std::optional<Point>& current) {
   const Domain& d = *domain;
-  Box all(d.size());
-  for (std::size_t i = 0; i < d.size(); ++i)
-    all[i] = {d[i].min, d[i].max};
-  RegionPtr region = std::make_shared<BoxRegion>(domain, all);
+  const RegionPtr region = feasible_region(domain, behaviors, true);
+  if (region->empty()) return std::nullopt;
   std::vector<Soft> soft;
   for (const Behavior& b : behaviors)
-    for (std::size_t k = 0; k < b.restrictions.size(); ++k) {
-      const double w = k < b.soft.size() ? b.soft[k] : 0.0;
-      if (w > 0)
-        soft.push_back({b.restrictions[k].get(), w});
-      else
-        region = b.restrictions[k]->apply(region);
-    }
-  if (region->empty()) return std::nullopt;
+    for (std::size_t k = 0; k < b.restrictions.size() && k < b.soft.size(); ++k)
+      if (b.soft[k] > 0) soft.push_back({b.restrictions[k].get(), b.soft[k]});
 
   auto cost = [&](const Point& x) {
     double c = 0;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 
+#include "intervote/arbiter.hpp"
 #include "intervote/box_restriction.hpp"
 #include "intervote/error.hpp"
 #include "intervote/json_input.hpp"
@@ -111,6 +112,10 @@ Options ScenarioReader::read_options(const json& j, const std::string& field, Op
   if (j.contains("before")) o.before = parse_before_vote(text("before"), f("before"));
   if (j.contains("split")) o.split = parse_split(text("split"), f("split"));
   if (j.contains("fallback")) o.fallback = json_in::boolean(j["fallback"], f("fallback"));
+  if (j.contains("baseline")) {
+    o.baseline = text("baseline");                                     // "": the vote
+    if (!o.baseline.empty()) make_arbiter(o.baseline, f("baseline"));  // names its field
+  }
   if (j.contains("agenda_cap")) {
     const std::uint64_t cap = json_in::unsigned_integer(j["agenda_cap"], f("agenda_cap"));
     if (cap == 0) throw InputError(f("agenda_cap"), "must be at least 1");
@@ -184,7 +189,7 @@ Scenario ScenarioReader::read(const json& j) const {
   json_in::expect_object(
       j, "",
       {"domain", "current", "behaviors", "preference", "vote", "select", "split", "method",
-       "alternatives", "indifference", "before", "agenda_cap", "fallback"});
+       "alternatives", "indifference", "before", "agenda_cap", "fallback", "baseline"});
   Scenario s;
   if (!j.contains("domain")) throw InputError("domain", "is required");
   s.domain = read_domain(j["domain"], "domain");
@@ -284,6 +289,7 @@ ordered_json to_json(const Scenario& s, const Decision& dec) {
   out["vetoes"] = std::move(vetoes);
   if (dec.undecided > 0) out["undecided"] = dec.undecided;  // only a paving can leave any
   if (dec.fallback) out["fallback"] = true;
+  if (!s.options.baseline.empty()) out["baseline"] = s.options.baseline;
   return out;
 }
 

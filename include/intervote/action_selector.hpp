@@ -11,6 +11,8 @@
 
 namespace intervote {
 
+class Arbiter;
+
 // Algorithm 1 of the paper, made general: propose, restrict, summarise, elicit, aggregate,
 // select. Holds no state between decisions; `decide` is const and safe to call from several
 // threads at once.
@@ -36,6 +38,7 @@ class ActionSelector {
   Options options_;
   std::shared_ptr<const VotingRule> rule_;
   std::shared_ptr<const PointSelector> selector_;
+  std::shared_ptr<const Arbiter> arbiter_;  // set for a baseline method
 };
 
 }  // namespace intervote

@@ -47,6 +47,9 @@ struct Options {
   SplitPolicy split = SplitPolicy::pieces;
   // An empty agenda selects fallback_point() (soft restrictions relaxed) instead of locking.
   bool fallback = false;
+  // A non-voting baseline (arbiter.hpp: priority, fusion, context-steering, damn) decides
+  // instead of the vote; empty: the vote.
+  std::string baseline;
   PreferenceOptions preference;
   VoteOptions vote;
   SelectOptions select;

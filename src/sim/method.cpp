@@ -1,7 +1,9 @@
 #include "intervote/sim/method.hpp"
 
+#include <algorithm>
 #include <set>
 
+#include "intervote/arbiter.hpp"
 #include "intervote/error.hpp"
 #include "intervote/json_input.hpp"
 #include "intervote/scenario.hpp"
@@ -43,6 +45,8 @@ std::vector<std::string> builtin_method_names() {
   std::vector<std::string> out = paper_method_names();
   for (const char* n : {"median-before", "median-after", "one-of-result"})
     out.push_back(std::string(kExact) + n);
+  for (std::string_view n : arbiter_names())
+    out.push_back(std::string(n));
   return out;
 }
 
@@ -56,7 +60,12 @@ Method method_by_name(std::string_view name, const std::string& field) {
     preset_name.remove_prefix(kExact.size());
     m.restriction = RestrictionForm::exact;
   }
-  m.options = preset(preset_name, field);
+  // A baseline decides on the interval proposals of median-after, without a vote.
+  const std::vector<std::string_view> baselines = arbiter_names();
+  const bool baseline =
+      std::find(baselines.begin(), baselines.end(), preset_name) != baselines.end();
+  m.options = preset(baseline ? "median-after" : preset_name, field);
+  if (baseline) m.options.baseline = std::string(preset_name);
   if (preset_name == "no-indiff-2") m.avoid = AvoidProposals::bounds;
   return m;
 }
@@ -77,7 +86,7 @@ Method read_method(const json& j, const std::string& field) {
   json_in::expect_object(
       j, field,
       {"name", "preset", "restriction", "avoid", "alternatives", "indifference", "before", "split",
-       "fallback", "agenda_cap", "preference", "vote", "select"});
+       "fallback", "baseline", "agenda_cap", "preference", "vote", "select"});
   auto f = [&](const char* key) { return member(field, key); };
   if (!j.contains("name")) throw InputError(f("name"), "is required");
   const std::string name = json_in::string(j["name"], f("name"));
@@ -128,6 +137,7 @@ nlohmann::ordered_json to_json(const Method& m) {
   j["before"] = to_string(o.before);
   j["split"] = to_string(o.split);
   j["fallback"] = o.fallback;
+  j["baseline"] = o.baseline;
   j["agenda_cap"] = o.agenda_cap;
   j["preference"] = {{"measure", to_string(o.preference.measure)},
                      {"combine", to_string(o.preference.combine)},

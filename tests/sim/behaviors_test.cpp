@@ -258,7 +258,13 @@ TEST(sim_behaviors, MethodsAreThePresetsOfTable2) {
     EXPECT_EQ(to_json(e).at("select"), to_json(method_by_name(base)).at("select"));
     EXPECT_EQ(to_json(e).at("before"), to_json(method_by_name(base)).at("before"));
   }
-  EXPECT_EQ(intervote::sim::builtin_method_names().size(), 9u);
+  // The non-voting baselines: median-after's interval proposals, decided by an arbiter.
+  for (const char* base : {"priority", "fusion", "context-steering", "damn"}) {
+    const Method b = method_by_name(base);
+    EXPECT_EQ(b.options.baseline, base);
+    EXPECT_EQ(b.options.alternatives, intervote::AlternativeForm::intervals);
+  }
+  EXPECT_EQ(intervote::sim::builtin_method_names().size(), 13u);
   EXPECT_EQ(intervote::sim::paper_method_names().size(), 6u);
   try {
     method_by_name("median-middle");
