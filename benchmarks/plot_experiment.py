@@ -152,14 +152,19 @@ def plot(groups, outdir, title):
     os.makedirs(outdir, exist_ok=True)
     written = []
     for name, label, stat in FIGURES:
-        fig, ax = plt.subplots(figsize=(6.4, 4.2))
-        for method in method_order(groups):
+        methods = method_order(groups)
+        many = len(methods) > 6  # then the legend goes beside the axes
+        fig, ax = plt.subplots(figsize=(9.6 if many else 6.4, 4.8 if many else 4.2))
+        styles = ["-", "--", ":", "-."]  # ten colours, then the next line style
+        markers = ["o", "s", "^", "D"]
+        for k, method in enumerate(methods):
             rates = sorted(groups[method])
             values = [stat(groups[method][r]) for r in rates]
             y = [v[0] for v in values]
             low = [v[1] for v in values]
             high = [v[2] for v in values]
-            line, = ax.plot(rates, y, marker="o", label=method)
+            line, = ax.plot(rates, y, marker=markers[(k // 10) % 4],
+                            linestyle=styles[(k // 10) % 4], label=method)
             ax.fill_between(rates, [lo if math.isfinite(lo) else v for lo, v in zip(low, y)],
                             [hi if math.isfinite(hi) else v for hi, v in zip(high, y)],
                             color=line.get_color(), alpha=0.15, linewidth=0)
@@ -167,7 +172,10 @@ def plot(groups, outdir, title):
         ax.set_ylabel(label)
         ax.set_title(title)
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize="small")
+        if many:
+            ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        else:
+            ax.legend(fontsize="small")
         fig.tight_layout()
         for ext in ("png", "svg"):
             path = os.path.join(outdir, f"{name}.{ext}")
