@@ -95,6 +95,28 @@ Point nearest(const Domain& d, const Box& b, const Point& x) {
   return p;
 }
 
+void for_each_grid_point(const Domain& d, const Box& b, int n,
+                         const std::function<void(const Point&)>& f) {
+  std::vector<int> at(d.size(), 0);
+  Point p(d.size());
+  for (bool more = true; more;) {
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      const double t = n > 1 ? static_cast<double>(at[i]) / (n - 1) : 0.5;
+      p[i] = wrap(d[i], b[i].lo + t * width(d[i], b[i]));
+    }
+    f(p);
+    more = false;
+    for (std::size_t i = d.size(); i-- > 0;) {
+      if (b[i].degenerate() || ++at[i] >= n) {
+        at[i] = 0;
+        continue;
+      }
+      more = true;
+      break;
+    }
+  }
+}
+
 double normalized_distance(const Domain& d, const Point& a, const Point& b) {
   double s = 0;
   for (std::size_t i = 0; i < d.size(); ++i) {

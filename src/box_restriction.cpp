@@ -45,16 +45,7 @@ Verdict BoxRestriction::classify(const Box& b) const {
 
 double BoxRestriction::clearance(const Domain& d, const Point& x) const {
   if (!admits(x)) return 0.0;
-  if (mode_ == Mode::forbid) {
-    // The distance from x to the box R.
-    double s = 0;
-    for (std::size_t i = 0; i < d.size(); ++i) {
-      const double t =
-          contains(d[i], box_[i], x[i]) ? 0.0 : distance(d[i], x[i], nearest(d[i], box_[i], x[i]));
-      s += (t / d[i].width()) * (t / d[i].width());
-    }
-    return std::sqrt(s);
-  }
+  if (mode_ == Mode::forbid) return normalized_distance(d, x, nearest(d, box_, x));  // to R
   // Keep K: the distance from x to K's complement, through the nearest face of K.
   double m = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < d.size(); ++i) {
@@ -67,16 +58,7 @@ double BoxRestriction::clearance(const Domain& d, const Point& x) const {
 
 double BoxRestriction::violation(const Domain& d, const Point& x) const {
   if (admits(x)) return 0.0;
-  if (mode_ == Mode::keep) {
-    // The distance from x to the box K.
-    double s = 0;
-    for (std::size_t i = 0; i < d.size(); ++i) {
-      const double t =
-          contains(d[i], box_[i], x[i]) ? 0.0 : distance(d[i], x[i], nearest(d[i], box_[i], x[i]));
-      s += (t / d[i].width()) * (t / d[i].width());
-    }
-    return std::sqrt(s);
-  }
+  if (mode_ == Mode::keep) return normalized_distance(d, x, nearest(d, box_, x));  // to K
   // Inside R: out through its nearest face, not through one on or past the domain's edge.
   double m = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < d.size(); ++i) {

@@ -56,24 +56,7 @@ std::optional<Point> fallback_point(const std::shared_ptr<const Domain>& domain,
   for (const RegionPtr& cell : cells) {
     const Box h = cell->hull();
     consider(midpoint(d, h));
-    std::vector<int> at(d.size(), 0);
-    Point p(d.size());
-    for (bool more = true; more;) {
-      for (std::size_t i = 0; i < d.size(); ++i) {
-        const double t = static_cast<double>(at[i]) / (grid - 1);
-        p[i] = h[i].degenerate() ? h[i].lo : wrap(d[i], h[i].lo + t * width(d[i], h[i]));
-      }
-      consider(p);
-      more = false;
-      for (std::size_t i = d.size(); i-- > 0;) {
-        if (h[i].degenerate() || ++at[i] == grid) {
-          at[i] = 0;
-          continue;
-        }
-        more = true;
-        break;
-      }
-    }
+    for_each_grid_point(d, h, grid, [&](const Point& p) { consider(p); });
   }
   if (!best) return median_point(*region);
   // Compass search from the best grid point: steps from 1/16 of each width down to 2^-40.

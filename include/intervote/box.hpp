@@ -1,5 +1,7 @@
 #pragma once
 
+#include <functional>
+
 #include <span>
 #include <string>
 #include <vector>
@@ -36,6 +38,11 @@ std::size_t dimension(const Box& b);
 Point midpoint(const Domain& d, const Box& b);
 // The point of b nearest to x (per component; geodesic on circles).
 Point nearest(const Domain& d, const Box& b, const Point& x);
+// Calls f on each point of a grid of n points per component over b (from lo to hi, along the
+// arc on a circle; one point, the middle, when n is 1; one point on a degenerate component),
+// the last component varying fastest.
+void for_each_grid_point(const Domain& d, const Box& b, int n,
+                         const std::function<void(const Point&)>& f);
 // Euclidean distance with each component divided by its width (geodesic on circles).
 double normalized_distance(const Domain& d, const Point& a, const Point& b);
 

@@ -34,7 +34,7 @@ class Restriction : public std::enable_shared_from_this<Restriction> {
   virtual Verdict classify(const Box& b) const = 0;
   // How far x is from the forbidden set (the complement of F), in normalized distance (each
   // component divided by its width, geodesic on circles); 0 when x is not admitted. The default
-  // probes the 2n axis directions from x with admits() (to 1/1024 of a width), an upper estimate
+  // probes the 2n axis directions from x with admits() (to 2^-20 of a width), an upper estimate
   // of the Euclidean distance; kinds with geometry override it exactly.
   virtual double clearance(const Domain& d, const Point& x) const;
   // The converse, for the empty-agenda fallback (fallback.hpp): how far x is from the nearest

@@ -32,25 +32,7 @@ std::optional<Point> ChebyshevSelector::select(const SelectionContext& ctx, Rng&
   for (const RegionPtr& cell : ctx.region.cells()) {
     const Box h = cell->hull();
     consider(midpoint(d, h));
-    // An odometer over grid_ points per component (one point on a degenerate component).
-    std::vector<int> at(d.size(), 0);
-    Point p(d.size());
-    for (bool more = true; more;) {
-      for (std::size_t i = 0; i < d.size(); ++i) {
-        const double t = grid_ > 1 ? static_cast<double>(at[i]) / (grid_ - 1) : 0.5;
-        p[i] = wrap(d[i], h[i].lo + t * width(d[i], h[i]));
-      }
-      consider(p);
-      more = false;
-      for (std::size_t i = d.size(); i-- > 0;) {
-        if (h[i].degenerate() || ++at[i] == grid_) {
-          at[i] = 0;
-          continue;
-        }
-        more = true;
-        break;
-      }
-    }
+    for_each_grid_point(d, h, grid_, consider);
   }
   if (!best) return median_point(ctx.region, ctx.hull);
   return best;
