@@ -21,6 +21,7 @@
 #include "intervote/sim/config.hpp"
 #include "intervote/sim/episode.hpp"
 #include "intervote/sim/method.hpp"
+#include "intervote/sim/trace.hpp"
 
 namespace intervote::cli {
 
@@ -71,18 +72,6 @@ std::vector<double> parse_rates(const std::string& text) {
     out.push_back(v);
   }
   return out;
-}
-
-experiment::LockCause lock_cause(sim::Lock l) {
-  switch (l) {
-    case sim::Lock::no_action:
-      return experiment::LockCause::no_action;
-    case sim::Lock::blocked:
-      return experiment::LockCause::blocked;
-    case sim::Lock::none:
-      break;
-  }
-  return experiment::LockCause::none;
 }
 
 int run(const ExperimentArgs& a) {
@@ -156,22 +145,7 @@ int run(const ExperimentArgs& a) {
   options.jobs = a.jobs;
   options.trace = a.trace;
   const auto episode = [&](const experiment::Task& t, experiment::Trace* trace) {
-    sim::StepObserver observe;
-    if (trace != nullptr)
-      observe = [trace](const sim::StepRecord& s) {
-        experiment::StepRow row;
-        row.step = s.step;
-        row.x = s.position.x;
-        row.y = s.position.y;
-        if (s.action) {
-          row.speed = (*s.action)[0];
-          row.heading = (*s.action)[1];
-        }
-        row.lock = lock_cause(s.lock);
-        row.decision_us = s.decision_us;
-        row.agenda = s.agenda;
-        trace->push_back(row);
-      };
+    const sim::StepObserver observe = trace != nullptr ? sim::trace_into(*trace) : nullptr;
     return sim::run_episode(world, find(t.method), t.rate, t.run, t.seed,
                             trace != nullptr ? &observe : nullptr);
   };

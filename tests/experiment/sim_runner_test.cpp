@@ -13,6 +13,7 @@
 #include "intervote/sim/config.hpp"
 #include "intervote/sim/episode.hpp"
 #include "intervote/sim/method.hpp"
+#include "intervote/sim/trace.hpp"
 #include "support.hpp"
 
 using namespace intervote;
@@ -61,25 +62,13 @@ sim::Method method(const std::string& name) {
 Episode real_episode(std::atomic<std::size_t>* calls = nullptr) {
   return [calls](const Task& t, Trace* trace) {
     if (calls) ++*calls;
-    sim::StepObserver observe;
+    const sim::StepObserver observe = trace ? sim::trace_into(*trace) : nullptr;
+    sim::RunResult r = sim::run_episode(kWorld, method(t.method), t.rate, t.run, t.seed,
+                                        trace ? &observe : nullptr);
     if (trace)
-      observe = [trace](const sim::StepRecord& s) {
-        StepRow row;
-        row.step = s.step;
-        row.x = s.position.x;
-        row.y = s.position.y;
-        if (s.action) {
-          row.speed = (*s.action)[0];
-          row.heading = (*s.action)[1];
-        }
-        row.lock = s.lock == sim::Lock::no_action ? LockCause::no_action
-                   : s.lock == sim::Lock::blocked ? LockCause::blocked
-                                                  : LockCause::none;
-        row.agenda = s.agenda;  // decision_us left 0: wall-clock, compared nowhere
-        trace->push_back(row);
-      };
-    return sim::run_episode(kWorld, method(t.method), t.rate, t.run, t.seed,
-                            trace ? &observe : nullptr);
+      for (StepRow& row : *trace)
+        row.decision_us = 0;  // wall-clock, compared nowhere
+    return r;
   };
 }
 
