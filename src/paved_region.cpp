@@ -229,14 +229,14 @@ void PavedRegion::split_into_pieces() {
       if (static_cast<std::size_t>(t) >= cells.size())
         for (std::size_t i = 0; i < d.size(); ++i)
           p[i] = wrap(d[i], rng.uniform(b[i].lo, b[i].lo + width(d[i], b[i])));
-      found = contains(p);
+      found = in_set(p);  // p lies in one of this piece's cells
       if (found) witness = std::move(p);
     }
     // Then the solver's search, on the boundary cells in canonical order (a few at most).
     for (std::size_t k = 0;
          !found && options_.witness && k < std::min<std::size_t>(cells.size(), 8); ++k) {
       auto p = options_.witness(d, cells[k].box, constraints_, rng);
-      found = p && contains(*p);
+      found = p && intervote::contains(d, cells[k].box, *p) && in_set(*p);
       if (found) witness = std::move(p);
     }
     if (!found) {
@@ -280,10 +280,15 @@ Box PavedRegion::hull() const {
   return intervote::hull(domain(), boxes);
 }
 
-bool PavedRegion::contains(const Point& x) const {
+bool PavedRegion::in_set(const Point& x) const {
   if (!base_->contains(x)) return false;
   for (const RestrictionPtr& r : constraints_)
     if (!r->admits(x)) return false;
+  return true;
+}
+
+bool PavedRegion::contains(const Point& x) const {
+  if (!in_set(x)) return false;
   // In one of this region's cells: a piece holds only its own part of the set (the cells of two
   // pieces share no point), and a dropped undecided piece holds none.
   return std::any_of(cells_.begin(), cells_.end(),
@@ -383,7 +388,7 @@ std::optional<Point> PavedRegion::sample(Rng& rng) const {
       p[i] = c.box[i].degenerate()
                  ? c.box[i].lo
                  : wrap(d[i], rng.uniform(c.box[i].lo, c.box[i].lo + width(d[i], c.box[i])));
-    if (c.proved || contains(p)) return p;
+    if (c.proved || in_set(p)) return p;  // p lies in cell c
   }
   // A piece decided by its witness alone may be too thin for rejection: its witness.
   for (const std::optional<Point>& w : piece_witness_)
@@ -400,9 +405,10 @@ std::optional<Point> PavedRegion::nearest(const Point& x) const {
   double best_d = 0;
   for (const Cell& c : cells_) {
     Point p = intervote::nearest(d, c.box, x);
-    if (!c.proved && !contains(p)) {
+    // p, then the centre, lie in cell c: the set's membership is the question.
+    if (!c.proved && !in_set(p)) {
       p = midpoint(d, c.box);
-      if (!contains(p)) continue;
+      if (!in_set(p)) continue;
     }
     const double dist = normalized_distance(d, p, x);
     if (!best || dist < best_d) {

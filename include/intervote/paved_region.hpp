@@ -56,6 +56,9 @@ class PavedRegion final : public Region {
   void pave(std::vector<Box> start);
   void split_into_pieces();
   Verdict judge(const Box& b) const;
+  // x in the base and admitted by every constraint: contains() for a point known to lie in one
+  // of this region's cells.
+  bool in_set(const Point& x) const;
   void settle(Box b);
 
   RegionPtr base_;
