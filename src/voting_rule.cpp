@@ -35,6 +35,10 @@ std::vector<double> VotingRule::scores(const Profile& p) const {
       throw InputError(field, "ranks " + std::to_string(counted) + " alternatives, not " +
                                   std::to_string(p.alternatives));
   }
+  if (needs_measures() && p.measures == nullptr)
+    throw InputError("vote.rule", std::string(name()) +
+                                      " needs the behaviours' measures (a decision), not explicit "
+                                      "ballots");
   if (p.measures != nullptr && p.measures->size() != p.ballots.size())
     throw Error("VotingRule::scores: one row of measures per ballot");
   return tally(p);

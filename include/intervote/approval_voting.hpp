@@ -11,6 +11,7 @@ class ApprovalVoting final : public VotingRule {
  public:
   explicit ApprovalVoting(double threshold) : threshold_(threshold) {}
   std::string_view name() const override { return "approval"; }
+  bool needs_measures() const override { return true; }
   bool lower_wins() const override { return false; }
 
  private:

@@ -10,6 +10,7 @@ namespace intervote {
 class RangeVoting final : public VotingRule {
  public:
   std::string_view name() const override { return "range"; }
+  bool needs_measures() const override { return true; }
   bool lower_wins() const override { return true; }
 
  private:

@@ -37,6 +37,8 @@ class VotingRule {
   }
   // True when the least score wins (Inverse Borda).
   virtual bool lower_wins() const = 0;
+  // True when the rule reads the measures behind the ballots (approval, range).
+  virtual bool needs_measures() const { return false; }
 
  private:
   // The scores of checked ballots.

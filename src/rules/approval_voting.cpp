@@ -1,13 +1,8 @@
 #include "intervote/approval_voting.hpp"
 
-#include "intervote/error.hpp"
-
 namespace intervote {
 
 std::vector<double> ApprovalVoting::tally(const Profile& p) const {
-  if (p.measures == nullptr)
-    throw InputError("vote.rule",
-                     "approval needs the behaviours' measures (a decision), not explicit ballots");
   std::vector<double> s(p.alternatives, 0.0);
   for (const std::vector<double>& m : *p.measures)
     for (std::size_t a = 0; a < p.alternatives; ++a)

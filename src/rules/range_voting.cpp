@@ -2,14 +2,9 @@
 
 #include <algorithm>
 
-#include "intervote/error.hpp"
-
 namespace intervote {
 
 std::vector<double> RangeVoting::tally(const Profile& p) const {
-  if (p.measures == nullptr)
-    throw InputError("vote.rule",
-                     "range needs the behaviours' measures (a decision), not explicit ballots");
   std::vector<double> s(p.alternatives, 0.0);
   for (const std::vector<double>& m : *p.measures) {
     const double worst = m.empty() ? 0.0 : *std::max_element(m.begin(), m.end());
