@@ -22,3 +22,19 @@ if(TARGET intervote_cgal AND TARGET intervote_nlopt)
                         intervote::nlopt benchmark::benchmark benchmark::benchmark_main
                         intervote_warnings)
 endif()
+
+# The recorded paper workload (benchmarks/data/paper-workload.json): its recorder, and the
+# benchmark that replays it per method, per stage, against the measure matrix
+# (docs/benchmarks.md).
+if(TARGET intervote_sim AND TARGET intervote_experiment)
+  find_package(CLI11 2.1 REQUIRED)
+  add_executable(intervote_record_workload record_workload.cpp)
+  target_link_libraries(intervote_record_workload PRIVATE intervote::core intervote_sim
+                        intervote_experiment CLI11::CLI11 intervote_warnings)
+endif()
+
+add_executable(intervote_bench_workload workload_benchmark.cpp)
+target_link_libraries(intervote_bench_workload PRIVATE intervote::core benchmark::benchmark
+                      intervote_warnings)
+target_compile_definitions(intervote_bench_workload PRIVATE
+  INTERVOTE_WORKLOAD_FILE="${CMAKE_CURRENT_SOURCE_DIR}/data/paper-workload.json")

@@ -3,6 +3,7 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
 
 add_library(intervote_core
   action_selector.cpp
+  decision_stages.cpp
   arbiters/context_steering.cpp
   arbiters/damn.cpp
   arbiters/fusion.cpp

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "intervote/arbiter.hpp"
-#include "intervote/box_region.hpp"
+#include "intervote/decision_stages.hpp"
 #include "intervote/error.hpp"
 #include "intervote/fallback.hpp"
 #include "intervote/propose.hpp"
@@ -77,131 +77,24 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
   }
 
   // 1. propose
-  Proposals proposed = propose(d, behaviors, options_.alternatives, options_.indifference, current);
+  const Proposals proposed =
+      propose(d, behaviors, options_.alternatives, options_.indifference, current);
   const std::size_t cap = options_.agenda_cap;
   if (proposed.candidates.size() > cap)
     throw LimitError("agenda cap of " + std::to_string(cap) + " exceeded: " +
                      std::to_string(proposed.candidates.size()) + " alternatives proposed");
-
-  // 2. restrict: every behaviour's restrictions, in order, on every alternative
+  // 2. restrict
   std::vector<RegionPtr> regions;
-  regions.reserve(proposed.candidates.size());
-  std::size_t restrictions = 0;
-  for (const Behavior& b : behaviors)
-    restrictions += b.restrictions.size();
-  out.vetoes.reserve(restrictions);
-  for (const Candidate& c : proposed.candidates)
-    regions.push_back(std::make_shared<BoxRegion>(domain_, c.box));
-  for (std::size_t b = 0; b < behaviors.size(); ++b) {
-    for (std::size_t r = 0; r < behaviors[b].restrictions.size(); ++r) {
-      const Restriction& restriction = *behaviors[b].restrictions[r];
-      Veto veto{b, r, 0};
-      std::size_t held = 0;
-      for (RegionPtr& region : regions) {
-        if (region->empty()) continue;
-        region = restriction.apply(region);
-        if (region->empty()) ++veto.removed;
-        held += region->size();
-      }
-      if (held > cap)
-        throw LimitError("agenda cap of " + std::to_string(cap) +
-                         " exceeded: " + std::to_string(held) + " cells after behaviors[" +
-                         std::to_string(b) + "].restrict[" + std::to_string(r) + "]");
-      out.vetoes.push_back(veto);
-    }
-  }
-
-  // 3. summarise: regions become agenda entries under the split policy
-  const PreferenceOptions& pref = options_.preference;
-  for (std::size_t j = 0; j < regions.size(); ++j) {
-    const RegionPtr& region = regions[j];
-    if (region->empty()) continue;
-    const Candidate& c = proposed.candidates[j];
-    RegionList parts;
-    switch (options_.split) {
-      case SplitPolicy::pieces:
-        parts = region->pieces();
-        break;
-      case SplitPolicy::boxes:
-        parts = region->cells();
-        break;
-      case SplitPolicy::whole:
-        parts = {region};
-        break;
-      case SplitPolicy::best_piece: {
-        parts = region->pieces();
-        std::size_t best = 0;
-        double best_m = 0;
-        for (std::size_t k = 0; k < parts.size(); ++k) {
-          const double m =
-              preference_measure(d, pref, proposed.preferred[c.behavior], parts[k]->hull());
-          if (k == 0 || (m < best_m && !tie(m, best_m))) {
-            best = k;
-            best_m = m;
-          }
-        }
-        parts = {parts[best]};
-        break;
-      }
-    }
-    for (RegionPtr& part : parts) {
-      // A piece with no point found (an undecided paved piece) stays as it is, counted in
-      // Decision::undecided; it has no median to stand for it.
-      if (options_.before == BeforeVote::median)
-        if (const std::optional<Point> m = median_point(*part)) {
-          Box point(d.size());
-          for (std::size_t i = 0; i < d.size(); ++i)
-            point[i] = {(*m)[i], (*m)[i]};
-          part = std::make_shared<BoxRegion>(domain_, std::move(point));
-        }
-      out.agenda.push_back({c.behavior, c.proposal, 0, part, part->hull()});
-      if (out.agenda.size() > cap)
-        throw LimitError("agenda cap of " + std::to_string(cap) + " exceeded: more than " +
-                         std::to_string(cap) + " agenda alternatives");
-    }
-  }
-  // Canonical order: proposing behaviour, then hull lower bounds (DESIGN §3.3).
-  std::stable_sort(out.agenda.begin(), out.agenda.end(),
-                   [](const AgendaItem& a, const AgendaItem& b) {
-                     if (a.behavior != b.behavior) return a.behavior < b.behavior;
-                     if (canonical_less(a.hull, b.hull)) return true;
-                     if (canonical_less(b.hull, a.hull)) return false;
-                     return a.proposal < b.proposal;
-                   });
-  std::vector<std::vector<std::size_t>> pieces_so_far(behaviors.size());
-  for (std::size_t b = 0; b < behaviors.size(); ++b)
-    pieces_so_far[b].assign(behaviors[b].proposals.size(), 0);
-  for (AgendaItem& item : out.agenda)
-    item.piece = pieces_so_far[item.behavior][item.proposal]++;
-
+  restrict_candidates(domain_, proposed.candidates, behaviors, cap, regions, out.vetoes);
+  // 3. summarise
+  out.agenda = summarise(domain_, options_, proposed, regions, behaviors);
   for (const AgendaItem& item : out.agenda)
     out.undecided += item.region->undecided();
-
-  // 4. elicit: every behaviour ranks the agenda by its measure
-  const std::size_t n = out.agenda.size();
-  out.measures.assign(behaviors.size(), std::vector<double>(n, 0.0));
-  out.ballots.reserve(behaviors.size());
-  for (std::size_t b = 0; b < behaviors.size(); ++b) {
-    for (std::size_t i = 0; i < n; ++i)
-      out.measures[b][i] = preference_measure(d, pref, proposed.preferred[b], out.agenda[i].hull);
-    out.ballots.push_back(rank_by_measure(out.measures[b]));
-  }
-
+  // 4. elicit
+  elicit(d, options_.preference, proposed, out.agenda, out.measures, out.ballots);
   // 5. aggregate
-  // Proposals, for the clone policy: the pieces of one (behaviour, proposal) form one group.
-  // (Pieces of one proposal need not be adjacent: the agenda orders a behaviour's pieces by hull.)
-  std::vector<std::size_t> group_of(n);
-  std::vector<std::vector<std::size_t>> group_id(behaviors.size());
-  std::size_t groups = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    auto& ids = group_id[out.agenda[i].behavior];
-    const std::size_t k = out.agenda[i].proposal;
-    if (ids.size() <= k) ids.resize(k + 1, n);
-    if (ids[k] == n) ids[k] = groups++;
-    group_of[i] = ids[k];
-  }
-  CloneVote vote = vote_with_clones(*rule_, options_.vote.clones, out.ballots, out.measures,
-                                    group_of, options_.vote.tiebreak, rng);
+  CloneVote vote = aggregate(*rule_, options_.vote, out.agenda, behaviors.size(), out.ballots,
+                             out.measures, rng);
   out.scores = std::move(vote.scores);
   out.winner = vote.winner;
   if (!out.winner) {  // empty agenda: a locked decision, or the fallback's point
@@ -211,24 +104,10 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
     }
     return out;
   }
-
-  // 6. select a point inside the exact winning region. An undecided winner (a paved piece in
-  // which no point was found: perhaps empty) where the selector finds no point either yields to
-  // the next best score, by the same tie-break, until a point is found.
-  const std::optional<std::size_t> first = out.winner;
-  std::vector<double> left = out.scores;
-  const double out_of_running = rule_->lower_wins() ? std::numeric_limits<double>::infinity()
-                                                    : -std::numeric_limits<double>::infinity();
-  for (std::size_t tried = 1;; ++tried) {
-    const AgendaItem& w = out.agenda[*out.winner];
-    const SelectionContext ctx{*w.region, w.hull, w.behavior, proposed.preferred,
-                               current,   pref,   behaviors};
-    out.action = selector_->select(ctx, rng);
-    if (out.action || w.region->undecided() == 0 || tried == n) break;
-    left[*out.winner] = out_of_running;
-    out.winner = pick_winner(left, rule_->lower_wins(), options_.vote.tiebreak, rng);
-  }
-  if (!out.action) out.winner = first;
+  // 6. select
+  out.action =
+      select_action(*selector_, *rule_, options_.vote.tiebreak, proposed, behaviors, current,
+                    options_.preference, out.agenda, out.scores, *out.winner, rng);
   return out;
 }
 

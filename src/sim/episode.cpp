@@ -124,12 +124,14 @@ StepRecord Episode::step() {
   world_.change(moving_, cell_of(agent_.position), change_rng_);
   const std::vector<Cell> perceived =
       world_.perceive(agent_.position, config_.perception_radius, config_.edge_as_obstacles);
-  const std::vector<Behavior> behaviors =
-      make_behaviors(config_, method_, domain_, agent_, world_.target(), perceived);
+  behaviors_ = make_behaviors(config_, method_, domain_, agent_, world_.target(), perceived);
   const std::optional<Point> current = Point{agent_.speed, agent_.heading};
+  rec.behaviors = &behaviors_;
+  rec.current = current;
+  rec.decision_seed = stream_seed(seed_, kDecision, steps_);
 
   const auto t0 = std::chrono::steady_clock::now();
-  const Decision d = selector_.decide(behaviors, current, stream_seed(seed_, kDecision, steps_));
+  const Decision d = selector_.decide(behaviors_, current, rec.decision_seed);
   const auto t1 = std::chrono::steady_clock::now();
   rec.decision_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
   rec.agenda = d.agenda.size();

@@ -33,6 +33,10 @@ struct StepRecord {
   std::size_t perceived = 0;     // obstacles perceived (AvoidObstacle behaviours)
   bool reached = false;          // the agent is on the target cell
   const World* world = nullptr;  // the world during the step (valid during the call)
+  // The decision's inputs (valid until the next step): what a workload recorder replays.
+  const std::vector<Behavior>* behaviors = nullptr;
+  std::optional<Point> current;    // the agent's action before the step
+  std::uint64_t decision_seed = 0;  // the seed the decision was given
 };
 using StepObserver = std::function<void(const StepRecord&)>;
 
@@ -84,6 +88,7 @@ class Episode {
   std::size_t locked_blocked_ = 0;
   std::vector<double> decision_us_;
   std::vector<std::size_t> agenda_;
+  std::vector<Behavior> behaviors_;  // the last step's, which its StepRecord points to
 };
 
 // One run to the end (the runner's entry point). Fills every field of RunResult, `run` and

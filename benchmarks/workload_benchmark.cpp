@@ -1,0 +1,242 @@
+// The recorded paper workload (workload.hpp), replayed: one ActionSelector::decide per recorded
+// decision, per method; the bare measure matrix of the same decisions; and the stages of a
+// decision one at a time. What is measured and the figures: docs/benchmarks.md.
+//
+//   intervote_bench_workload [--workload FILE] [Google Benchmark flags]
+// (default FILE: the benchmarks/data/paper-workload.json of the source tree this was built from)
+
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "allocation_counter.hpp"
+#include "intervote/action_selector.hpp"
+#include "intervote/decision_stages.hpp"
+#include "intervote/measure.hpp"
+#include "intervote/options.hpp"
+#include "intervote/point_selector.hpp"
+#include "intervote/propose.hpp"
+#include "intervote/random.hpp"
+#include "intervote/voting_rule.hpp"
+#include "workload.hpp"
+
+namespace {
+
+namespace iv = intervote;
+using iv::bench::AllocationCount;
+using iv::bench::RecordedDecision;
+
+const iv::bench::Workload* g_workload = nullptr;
+
+const std::vector<RecordedDecision>& decisions(const std::string& method) {
+  return g_workload->methods.at(method);
+}
+
+// The replay must be the recorded decision, bit for bit: else the figure is not the workload's.
+bool replays(const iv::ActionSelector& selector, const std::vector<RecordedDecision>& ds,
+             std::string& why) {
+  for (const RecordedDecision& r : ds) {
+    const iv::Decision d = selector.decide(r.behaviors, r.current, r.seed);
+    if (d.agenda.size() != r.agenda || d.action != r.action) {
+      why = "rate " + std::to_string(r.rate) + " run " + std::to_string(r.run) + " step " +
+            std::to_string(r.step) + " does not replay as recorded";
+      return false;
+    }
+  }
+  return true;
+}
+
+void bm_decide(benchmark::State& state, const std::string& method) {
+  const iv::ActionSelector selector(g_workload->domain, iv::preset(method));
+  const std::vector<RecordedDecision>& ds = decisions(method);
+  std::string why;
+  if (!replays(selector, ds, why)) {
+    state.SkipWithError(why.c_str());
+    return;
+  }
+  double agenda = 0;
+  for (const RecordedDecision& r : ds)
+    agenda += static_cast<double>(r.agenda);
+  state.counters["agenda"] = agenda / static_cast<double>(ds.size());
+  std::size_t i = 0;
+  const AllocationCount allocations;
+  for (auto _ : state) {
+    const RecordedDecision& r = ds[i];
+    iv::Decision d = selector.decide(r.behaviors, r.current, r.seed);
+    benchmark::DoNotOptimize(d);
+    i = i + 1 == ds.size() ? 0 : i + 1;
+  }
+  allocations.report(state);
+}
+
+// preference_measure for every behaviour × every agenda hull of the same decisions (the hulls
+// and the behaviours' preferred proposals prepared outside the loop): the work no method skips.
+void bm_measure_matrix(benchmark::State& state, const std::string& method) {
+  const iv::Options o = iv::preset(method);
+  const iv::Domain& dom = *g_workload->domain;
+  const iv::ActionSelector selector(g_workload->domain, o);
+  struct Work {
+    std::vector<std::vector<iv::Alternative>> preferred;
+    std::vector<iv::Box> hulls;
+  };
+  std::vector<Work> work;
+  std::size_t most = 0;
+  double entries = 0;
+  for (const RecordedDecision& r : decisions(method)) {
+    Work w;
+    w.preferred =
+        iv::propose(dom, r.behaviors, o.alternatives, o.indifference, r.current).preferred;
+    for (const iv::AgendaItem& item : selector.decide(r.behaviors, r.current, r.seed).agenda)
+      w.hulls.push_back(item.hull);
+    const std::size_t n = w.preferred.size() * w.hulls.size();
+    most = std::max(most, n);
+    entries += static_cast<double>(n);
+    work.push_back(std::move(w));
+  }
+  state.counters["measures"] = entries / static_cast<double>(work.size());
+  std::vector<double> out(most);
+  std::size_t i = 0;
+  const AllocationCount allocations;
+  for (auto _ : state) {
+    const Work& w = work[i];
+    std::size_t k = 0;
+    for (const std::vector<iv::Alternative>& proposals : w.preferred)
+      for (const iv::Box& hull : w.hulls)
+        out[k++] = iv::preference_measure(dom, o.preference, proposals, hull);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    i = i + 1 == work.size() ? 0 : i + 1;
+  }
+  allocations.report(state);
+}
+
+// ---- The stages of decide (decision_stages.hpp) one at a time: each timed on the results of
+// the earlier ones for the same decisions, computed once outside the loop.
+enum class Stage { propose, restrict, summarise, elicit, aggregate, select };
+constexpr const char* kStageNames[] = {"propose", "restrict",  "summarise",
+                                       "elicit",  "aggregate", "select"};
+
+void bm_stage(benchmark::State& state, const std::string& method, Stage stage) {
+  const iv::Options o = iv::preset(method);
+  const std::shared_ptr<const iv::Domain>& domain = g_workload->domain;
+  const iv::Domain& dom = *domain;
+  const auto rule = iv::make_voting_rule(o.vote.rule, o.vote.ties, o.vote.approval);
+  const auto selector = iv::make_point_selector(o.select);
+  struct Work {
+    const RecordedDecision* r = nullptr;
+    iv::Proposals proposed;
+    std::vector<iv::RegionPtr> regions;
+    std::vector<iv::Veto> vetoes;
+    std::vector<iv::AgendaItem> agenda;
+    std::vector<std::vector<double>> measures;
+    std::vector<iv::Ballot> ballots;
+    iv::CloneVote vote;
+  };
+  std::vector<Work> work;
+  for (const RecordedDecision& r : decisions(method)) {
+    Work w;
+    w.r = &r;
+    w.proposed = iv::propose(dom, r.behaviors, o.alternatives, o.indifference, r.current);
+    iv::restrict_candidates(domain, w.proposed.candidates, r.behaviors, o.agenda_cap, w.regions,
+                            w.vetoes);
+    w.agenda = iv::summarise(domain, o, w.proposed, w.regions, r.behaviors);
+    iv::elicit(dom, o.preference, w.proposed, w.agenda, w.measures, w.ballots);
+    iv::Rng rng(r.seed);
+    w.vote = iv::aggregate(*rule, o.vote, w.agenda, r.behaviors.size(), w.ballots, w.measures, rng);
+    if (stage == Stage::select && !w.vote.winner) continue;  // a locked decision selects nothing
+    work.push_back(std::move(w));
+  }
+  std::size_t i = 0;
+  const AllocationCount allocations;
+  for (auto _ : state) {
+    Work& w = work[i];
+    const RecordedDecision& r = *w.r;
+    switch (stage) {
+      case Stage::propose: {
+        iv::Proposals p = iv::propose(dom, r.behaviors, o.alternatives, o.indifference, r.current);
+        benchmark::DoNotOptimize(p);
+        break;
+      }
+      case Stage::restrict:
+        iv::restrict_candidates(domain, w.proposed.candidates, r.behaviors, o.agenda_cap, w.regions,
+                                w.vetoes);
+        benchmark::DoNotOptimize(w.regions.data());
+        break;
+      case Stage::summarise: {
+        std::vector<iv::AgendaItem> agenda =
+            iv::summarise(domain, o, w.proposed, w.regions, r.behaviors);
+        benchmark::DoNotOptimize(agenda);
+        break;
+      }
+      case Stage::elicit:
+        iv::elicit(dom, o.preference, w.proposed, w.agenda, w.measures, w.ballots);
+        benchmark::DoNotOptimize(w.ballots.data());
+        break;
+      case Stage::aggregate: {
+        iv::Rng rng(r.seed);
+        iv::CloneVote v =
+            iv::aggregate(*rule, o.vote, w.agenda, r.behaviors.size(), w.ballots, w.measures, rng);
+        benchmark::DoNotOptimize(v);
+        break;
+      }
+      case Stage::select: {
+        iv::Rng rng(r.seed);
+        std::size_t winner = *w.vote.winner;
+        std::optional<iv::Point> a =
+            iv::select_action(*selector, *rule, o.vote.tiebreak, w.proposed, r.behaviors, r.current,
+                              o.preference, w.agenda, w.vote.scores, winner, rng);
+        benchmark::DoNotOptimize(a);
+        break;
+      }
+    }
+    benchmark::ClobberMemory();
+    i = i + 1 == work.size() ? 0 : i + 1;
+  }
+  allocations.report(state);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string path = INTERVOTE_WORKLOAD_FILE;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--workload") == 0 && i + 1 < argc) {
+      path = argv[++i];
+      continue;
+    }
+    args.push_back(argv[i]);
+  }
+  int n = static_cast<int>(args.size());
+  benchmark::Initialize(&n, args.data());
+  static iv::bench::Workload workload;
+  try {
+    workload = iv::bench::read_workload(path);
+  } catch (const std::exception& e) {
+    std::cerr << "intervote_bench_workload: " << path << ": " << e.what() << '\n';
+    return 2;
+  }
+  g_workload = &workload;
+  for (const std::string_view name : iv::preset_names()) {
+    const std::string method(name);
+    benchmark::RegisterBenchmark(("decide/" + method).c_str(),
+                                 [method](benchmark::State& s) { bm_decide(s, method); });
+    benchmark::RegisterBenchmark(("measure-matrix/" + method).c_str(),
+                                 [method](benchmark::State& s) { bm_measure_matrix(s, method); });
+  }
+  for (const std::string_view name : iv::preset_names())
+    for (int k = 0; k < 6; ++k) {
+      const std::string method(name);
+      const auto stage = static_cast<Stage>(k);
+      benchmark::RegisterBenchmark(
+          ("stage/" + method + "/" + kStageNames[k]).c_str(),
+          [method, stage](benchmark::State& s) { bm_stage(s, method, stage); });
+    }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

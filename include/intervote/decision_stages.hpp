@@ -1,0 +1,65 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "intervote/behavior.hpp"
+#include "intervote/clones.hpp"
+#include "intervote/decision.hpp"
+#include "intervote/options.hpp"
+#include "intervote/propose.hpp"
+
+namespace intervote {
+
+class PointSelector;
+class Rng;
+class VotingRule;
+
+// The phases of Algorithm 1 after `propose` (propose.hpp), one function each: what
+// ActionSelector::decide runs in order, exposed so that each can be reused or timed alone
+// (benchmarks/workload_benchmark.cpp). Each reads the earlier phases' results and writes only
+// its own.
+
+// 2. restrict: every behaviour's restrictions, in order, on every candidate's box. regions[j]
+// belongs to candidates[j]; vetoes get one entry per restriction. Throws LimitError when more
+// than `cap` cells are held at once.
+void restrict_candidates(const std::shared_ptr<const Domain>& domain,
+                         const std::vector<Candidate>& candidates,
+                         const std::vector<Behavior>& behaviors, std::size_t cap,
+                         std::vector<RegionPtr>& regions, std::vector<Veto>& vetoes);
+
+// 3. summarise: the non-empty regions become agenda entries under the split policy (and the
+// `before` transform), in canonical order with their piece numbers. Throws LimitError past `cap`
+// entries.
+std::vector<AgendaItem> summarise(const std::shared_ptr<const Domain>& domain, const Options& o,
+                                  const Proposals& proposed, const std::vector<RegionPtr>& regions,
+                                  const std::vector<Behavior>& behaviors);
+
+// 4. elicit: every behaviour measures every agenda entry and ranks the agenda by its measure.
+void elicit(const Domain& d, const PreferenceOptions& pref, const Proposals& proposed,
+            const std::vector<AgendaItem>& agenda, std::vector<std::vector<double>>& measures,
+            std::vector<Ballot>& ballots);
+
+// 5. aggregate: the vote over the ballots, the pieces of one proposal forming one group for the
+// clone policy.
+CloneVote aggregate(const VotingRule& rule, const VoteOptions& vote,
+                    const std::vector<AgendaItem>& agenda, std::size_t behaviors,
+                    const std::vector<Ballot>& ballots,
+                    const std::vector<std::vector<double>>& measures, Rng& rng);
+
+// 6. select: a point inside the exact winning region. An undecided winner (a paved piece in which
+// no point is found: perhaps empty) where the selector finds no point either yields to the next
+// best score, by the same tie-break, until a point is found; `winner` is updated to the entry
+// the action came from (left as it was when no point is found).
+std::optional<Point> select_action(const PointSelector& selector, const VotingRule& rule,
+                                   TieBreak tiebreak, const Proposals& proposed,
+                                   const std::vector<Behavior>& behaviors,
+                                   const std::optional<Point>& current,
+                                   const PreferenceOptions& pref,
+                                   const std::vector<AgendaItem>& agenda,
+                                   const std::vector<double>& scores, std::size_t& winner,
+                                   Rng& rng);
+
+}  // namespace intervote
