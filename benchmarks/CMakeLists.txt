@@ -11,6 +11,10 @@ if(TARGET intervote_cgal)
   add_executable(intervote_bench_cgal polygon_benchmark.cpp)
   target_link_libraries(intervote_bench_cgal PRIVATE intervote::core intervote::cgal
                         benchmark::benchmark benchmark::benchmark_main intervote_warnings)
+  # Decision time over 2 … 256 behaviours, box and polygon restrictions.
+  add_executable(intervote_bench_scaling scaling_benchmark.cpp)
+  target_link_libraries(intervote_bench_scaling PRIVATE intervote::core intervote::cgal
+                        benchmark::benchmark benchmark::benchmark_main intervote_warnings)
 endif()
 
 # Every restriction kind (box, polygon, nonlinear, polygonised nonlinear) on the same forbidden

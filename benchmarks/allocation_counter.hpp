@@ -1,10 +1,9 @@
-// Heap allocations, counted by replacing the global operator new/delete of a benchmark program.
+// Heap allocations and deallocations, counted by replacing the global operator new/delete of a
+// benchmark or test program.
 // Include this header in exactly one translation unit of a program (the replacement operators
 // are defined here, and a program may define them once). Over-aligned allocations (align_val_t)
 // keep the library's operators and are not counted; intervote makes none.
 #pragma once
-
-#include <benchmark/benchmark.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -20,6 +19,12 @@ namespace {
 // thread.
 thread_local std::uint64_t t_allocations = 0;
 thread_local std::uint64_t t_bytes = 0;
+thread_local std::uint64_t t_deallocations = 0;
+
+void counted_free(void* p) noexcept {
+  if (p) ++t_deallocations;
+  std::free(p);
+}
 
 void* counted_alloc(std::size_t n) {
   ++t_allocations;
@@ -35,15 +40,17 @@ void* counted_alloc_nothrow(std::size_t n) noexcept {
 }
 
 // Counts the allocations between its construction and report(): `allocs` and `bytes` per
-// iteration.
+// iteration (a benchmark::State; a template so that tests can count without Google Benchmark).
 class AllocationCount {
  public:
   AllocationCount() : allocations_(t_allocations), bytes_(t_bytes) {}
-  void report(benchmark::State& state) const {
-    state.counters["allocs"] = benchmark::Counter(static_cast<double>(t_allocations - allocations_),
-                                                  benchmark::Counter::kAvgIterations);
-    state.counters["bytes"] = benchmark::Counter(static_cast<double>(t_bytes - bytes_),
-                                                 benchmark::Counter::kAvgIterations);
+  template <class State>
+  void report(State& state) const {
+    using Counter = typename decltype(state.counters)::mapped_type;
+    state.counters["allocs"] =
+        Counter(static_cast<double>(t_allocations - allocations_), Counter::kAvgIterations);
+    state.counters["bytes"] =
+        Counter(static_cast<double>(t_bytes - bytes_), Counter::kAvgIterations);
   }
 
  private:
@@ -67,20 +74,20 @@ void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
   return intervote::bench::counted_alloc_nothrow(n);
 }
 void operator delete(void* p) noexcept {
-  std::free(p);
+  intervote::bench::counted_free(p);
 }
 void operator delete[](void* p) noexcept {
-  std::free(p);
+  intervote::bench::counted_free(p);
 }
 void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
+  intervote::bench::counted_free(p);
 }
 void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
+  intervote::bench::counted_free(p);
 }
 void operator delete(void* p, const std::nothrow_t&) noexcept {
-  std::free(p);
+  intervote::bench::counted_free(p);
 }
 void operator delete[](void* p, const std::nothrow_t&) noexcept {
-  std::free(p);
+  intervote::bench::counted_free(p);
 }

@@ -85,7 +85,9 @@ struct Situation {
 
 // One step. The draws are the same whether AvoidObstacle proposes one side of its obstacle (the
 // side nearer the goal) or both, and whatever it forbids, so situations differ only by that.
-inline Situation make_situation(Rng& rng, bool two_sided, const ObstacleRestriction& forbid) {
+// `obstacles` AvoidObstacle behaviours (the scaling benchmark varies it; the others use three).
+inline Situation make_situation(Rng& rng, bool two_sided, const ObstacleRestriction& forbid,
+                                std::size_t obstacles = kObstacles) {
   const double speed = rng.uniform(0.5, 2.5);
   const double heading = rng.uniform(0.0, 360.0);
   const double goal = rng.uniform(0.0, 360.0);
@@ -102,7 +104,7 @@ inline Situation make_situation(Rng& rng, bool two_sided, const ObstacleRestrict
        {alternative({{"speed", {std::max(0.0, speed - 0.1), std::min(kMaxSpeed, speed + 0.1)}},
                      {"heading", arc(heading - 5.0, heading + 5.0)}})},
        {}});
-  for (std::size_t k = 0; k < kObstacles; ++k) {
+  for (std::size_t k = 0; k < obstacles; ++k) {
     Obstacle o;
     o.bearing = rng.uniform(0.0, 360.0);
     o.near = rng.uniform(0.5, kPerception);

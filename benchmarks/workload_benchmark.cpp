@@ -129,7 +129,7 @@ void bm_stage(benchmark::State& state, const std::string& method, Stage stage) {
   struct Work {
     const RecordedDecision* r = nullptr;
     iv::Proposals proposed;
-    std::vector<iv::RegionPtr> regions;
+    iv::Restricted restricted;
     std::vector<iv::Veto> vetoes;
     std::vector<iv::AgendaItem> agenda;
     std::vector<std::vector<double>> measures;
@@ -141,34 +141,37 @@ void bm_stage(benchmark::State& state, const std::string& method, Stage stage) {
     Work w;
     w.r = &r;
     w.proposed = iv::propose(dom, r.behaviors, o.alternatives, o.indifference, r.current);
-    iv::restrict_candidates(domain, w.proposed.candidates, r.behaviors, o.agenda_cap, w.regions,
+    iv::restrict_candidates(domain, w.proposed.candidates, r.behaviors, o.agenda_cap, w.restricted,
                             w.vetoes);
-    w.agenda = iv::summarise(domain, o, w.proposed, w.regions, r.behaviors);
+    w.agenda = iv::summarise(domain, o, w.proposed, w.restricted, r.behaviors);
     iv::elicit(dom, o.preference, w.proposed, w.agenda, w.measures, w.ballots);
     iv::Rng rng(r.seed);
     w.vote = iv::aggregate(*rule, o.vote, w.agenda, r.behaviors.size(), w.ballots, w.measures, rng);
     if (stage == Stage::select && !w.vote.winner) continue;  // a locked decision selects nothing
     work.push_back(std::move(w));
   }
+  iv::Proposals proposals;
+  iv::ProposalBuffers buffers;
   std::size_t i = 0;
   const AllocationCount allocations;
   for (auto _ : state) {
     Work& w = work[i];
     const RecordedDecision& r = *w.r;
     switch (stage) {
-      case Stage::propose: {
-        iv::Proposals p = iv::propose(dom, r.behaviors, o.alternatives, o.indifference, r.current);
-        benchmark::DoNotOptimize(p);
+      case Stage::propose:
+        // Into reused buffers, as decide does.
+        iv::propose_into(dom, r.behaviors, o.alternatives, o.indifference, r.current, proposals,
+                         buffers);
+        benchmark::DoNotOptimize(proposals.candidates.data());
         break;
-      }
       case Stage::restrict:
-        iv::restrict_candidates(domain, w.proposed.candidates, r.behaviors, o.agenda_cap, w.regions,
-                                w.vetoes);
-        benchmark::DoNotOptimize(w.regions.data());
+        iv::restrict_candidates(domain, w.proposed.candidates, r.behaviors, o.agenda_cap,
+                                w.restricted, w.vetoes);
+        benchmark::DoNotOptimize(w.restricted.boxes.data());
         break;
       case Stage::summarise: {
         std::vector<iv::AgendaItem> agenda =
-            iv::summarise(domain, o, w.proposed, w.regions, r.behaviors);
+            iv::summarise(domain, o, w.proposed, w.restricted, r.behaviors);
         benchmark::DoNotOptimize(agenda);
         break;
       }

@@ -76,18 +76,40 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
     return out;
   }
 
+  // Per-thread buffers of the phases, kept from decision to decision: once grown to the
+  // largest decision, a decision allocates only its result on the box path. A decision made
+  // while another runs on the thread (a selector that decides) gets buffers of its own.
+  struct Scratch {
+    Proposals proposed;
+    ProposalBuffers buffers;
+    Restricted restricted;
+  };
+  thread_local Scratch shared;
+  thread_local bool shared_in_use = false;
+  std::optional<Scratch> own;
+  Scratch& scratch = shared_in_use ? own.emplace() : shared;
+  struct Release {  // on every exit: the scratch holds no region past the decision
+    Scratch& s;
+    bool owner;
+    ~Release() {
+      s.restricted.regions.clear();
+      if (owner) shared_in_use = false;
+    }
+  } release{scratch, !shared_in_use};
+  shared_in_use = true;
+  Proposals& proposed = scratch.proposed;
   // 1. propose
-  const Proposals proposed =
-      propose(d, behaviors, options_.alternatives, options_.indifference, current);
+  propose_into(d, behaviors, options_.alternatives, options_.indifference, current, proposed,
+               scratch.buffers);
   const std::size_t cap = options_.agenda_cap;
   if (proposed.candidates.size() > cap)
     throw LimitError("agenda cap of " + std::to_string(cap) + " exceeded: " +
                      std::to_string(proposed.candidates.size()) + " alternatives proposed");
   // 2. restrict
-  std::vector<RegionPtr> regions;
-  restrict_candidates(domain_, proposed.candidates, behaviors, cap, regions, out.vetoes);
+  Restricted& restricted = scratch.restricted;
+  restrict_candidates(domain_, proposed.candidates, behaviors, cap, restricted, out.vetoes);
   // 3. summarise
-  out.agenda = summarise(domain_, options_, proposed, regions, behaviors);
+  out.agenda = summarise(domain_, options_, proposed, restricted, behaviors);
   for (const AgendaItem& item : out.agenda)
     out.undecided += item.region->undecided();
   // 4. elicit

@@ -16,17 +16,24 @@ Ballot rank_by_measure(const std::vector<double>& measures) {
   std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
     return measures[a] < measures[b] || (measures[a] == measures[b] && a < b);
   });
-  Ballot b;
-  double group_first = 0;
-  for (std::size_t i : idx) {
-    if (b.order.empty() || !tie(measures[i], group_first)) {
-      b.order.emplace_back();
-      group_first = measures[i];
+  // Group ends first, so the ballot allocates once per group and never regrows.
+  boost::container::small_vector<std::size_t, 32> ends;
+  double group_first = idx.empty() ? 0.0 : measures[idx[0]];
+  for (std::size_t k = 1; k < idx.size(); ++k)
+    if (!tie(measures[idx[k]], group_first)) {
+      ends.push_back(k);
+      group_first = measures[idx[k]];
     }
-    b.order.back().push_back(i);
+  if (!idx.empty()) ends.push_back(idx.size());
+  Ballot b;
+  b.order.reserve(ends.size());
+  std::size_t begin = 0;
+  for (std::size_t end : ends) {
+    b.order.emplace_back(idx.begin() + static_cast<std::ptrdiff_t>(begin),
+                         idx.begin() + static_cast<std::ptrdiff_t>(end));
+    std::sort(b.order.back().begin(), b.order.back().end());
+    begin = end;
   }
-  for (auto& g : b.order)
-    std::sort(g.begin(), g.end());
   return b;
 }
 

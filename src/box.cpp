@@ -126,6 +126,26 @@ double normalized_distance(const Domain& d, const Point& a, const Point& b) {
   return std::sqrt(s);
 }
 
+double normalized_distance(const Domain& d, const Box& b, const Point& x) {
+  double s = 0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const double t = distance(d[i], nearest(d[i], b[i], x[i]), x[i]) / d[i].width();
+    s += t * t;
+  }
+  return std::sqrt(s);
+}
+
+bool keep_boxes(const Domain& d, std::span<const Box> boxes, const Box& k, BoxList& out) {
+  bool all_inside = true;
+  for (const Box& b : boxes)
+    all_inside = all_inside && inside(d, b, k);
+  if (all_inside) return false;
+  out.clear();
+  for (const Box& b : boxes)
+    intersect(d, b, k, out);
+  return true;
+}
+
 namespace {
 
 // Peels `a` (already narrowed to r's slab on components < i) along component i.
@@ -202,6 +222,25 @@ void subtract(const Domain& d, const Box& a, const Box& r, BoxList& out) {
   peel(d, r, work, 0, out);
 }
 
+bool forbid_boxes(const Domain& d, std::span<const Box> boxes, const Box& r, BoxList& out) {
+  // Which boxes r cuts, tested once (subtract would test again).
+  boost::container::small_vector<bool, 32> cut(boxes.size(), false);
+  bool any_cut = false;
+  for (std::size_t k = 0; k < boxes.size(); ++k)
+    any_cut = (cut[k] = cuts(d, boxes[k], r)) || any_cut;
+  if (!any_cut) return false;
+  out.clear();
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    if (!cut[k]) {
+      out.push_back(boxes[k]);
+      continue;
+    }
+    Box work = boxes[k];
+    peel(d, r, work, 0, out);
+  }
+  return true;
+}
+
 void intersect(const Domain& d, const Box& a, const Box& k, BoxList& out) {
   Box work = a;
   intersect_from(d, k, work, 0, out);
@@ -210,13 +249,12 @@ void intersect(const Domain& d, const Box& a, const Box& k, BoxList& out) {
 Box hull(const Domain& d, std::span<const Box> boxes) {
   if (boxes.size() == 1) return boxes.front();
   Box h(d.size());
-  std::vector<Interval> parts;
-  parts.reserve(boxes.size());
+  boost::container::small_vector<Interval, 32> parts;  // one component of every box
   for (std::size_t i = 0; i < d.size(); ++i) {
     parts.clear();
     for (const Box& b : boxes)
       parts.push_back(b[i]);
-    h[i] = hull(d[i], parts);
+    h[i] = hull(d[i], std::span<const Interval>(parts.data(), parts.size()));
   }
   return h;
 }

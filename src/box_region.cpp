@@ -39,6 +39,9 @@ RegionList BoxRegion::pieces() const {
   const auto groups = connected_groups(boxes_.size(), [&](std::size_t i, std::size_t j) {
     return intersects(domain(), boxes_[i], boxes_[j]);
   });
+  // One piece: the region itself (its boxes are already in canonical order).
+  if (groups.size() == 1)
+    if (RegionPtr self = shared_self()) return {self};
   RegionList out;
   out.reserve(groups.size());
   for (const auto& g : groups) {
@@ -74,26 +77,20 @@ Verdict BoxRegion::classify(const Box& b) const {
 }
 
 RegionPtr BoxRegion::keep(const Box& k) const {
-  bool all_inside = true;
-  for (const Box& b : boxes_)
-    all_inside = all_inside && inside(domain(), b, k);
-  if (all_inside)
-    if (RegionPtr self = shared_self()) return self;
   BoxList out;
-  for (const Box& b : boxes_)
-    intersect(domain(), b, k, out);
+  if (!keep_boxes(domain(), as_span(boxes_), k, out)) {
+    if (RegionPtr self = shared_self()) return self;
+    out = boxes_;
+  }
   return std::make_shared<BoxRegion>(domain_ptr(), std::move(out));
 }
 
 RegionPtr BoxRegion::forbid(const Box& r) const {
-  bool any_cut = false;
-  for (const Box& b : boxes_)
-    any_cut = any_cut || cuts(domain(), b, r);
-  if (!any_cut)
-    if (RegionPtr self = shared_self()) return self;
   BoxList out;
-  for (const Box& b : boxes_)
-    subtract(domain(), b, r, out);
+  if (!forbid_boxes(domain(), as_span(boxes_), r, out)) {
+    if (RegionPtr self = shared_self()) return self;
+    out = boxes_;
+  }
   return std::make_shared<BoxRegion>(domain_ptr(), std::move(out));
 }
 
@@ -104,7 +101,7 @@ std::optional<Point> BoxRegion::sample(Rng& rng) const {
   std::size_t top = 0;
   for (const Box& b : boxes_)
     top = std::max(top, dimension(b));
-  std::vector<double> weight(boxes_.size(), 0.0);
+  boost::container::small_vector<double, 32> weight(boxes_.size(), 0.0);
   double total = 0;
   for (std::size_t i = 0; i < boxes_.size(); ++i) {
     if (dimension(boxes_[i]) != top) continue;
@@ -138,17 +135,18 @@ std::optional<Point> BoxRegion::sample(Rng& rng) const {
 }
 
 std::optional<Point> BoxRegion::nearest(const Point& x) const {
-  std::optional<Point> best;
+  // Distances first: only the nearest point is made.
+  std::size_t best = boxes_.size();
   double best_d = 0;
-  for (const Box& b : boxes_) {
-    Point p = intervote::nearest(domain(), b, x);
-    const double dist = normalized_distance(domain(), p, x);
-    if (!best || dist < best_d) {
-      best = std::move(p);
+  for (std::size_t i = 0; i < boxes_.size(); ++i) {
+    const double dist = normalized_distance(domain(), boxes_[i], x);
+    if (best == boxes_.size() || dist < best_d) {
+      best = i;
       best_d = dist;
     }
   }
-  return best;
+  if (best == boxes_.size()) return std::nullopt;
+  return intervote::nearest(domain(), boxes_[best], x);
 }
 
 }  // namespace intervote

@@ -200,7 +200,7 @@ Interval hull(const Component& c, std::span<const Interval> parts) {
     return h;
   }
   const double p = c.width();
-  boost::container::small_vector<Span, 8> arcs;
+  boost::container::small_vector<Span, 32> arcs;
   for (const Interval& s : parts) {
     if (is_whole(c, s)) return whole(c);
     arcs.push_back(unroll(c, s, 0));
@@ -209,7 +209,7 @@ Interval hull(const Component& c, std::span<const Interval> parts) {
     return x.lo.u < y.lo.u || (x.lo.u == y.lo.u && x.hi.u < y.hi.u);
   });
   // Merge overlapping arcs on the unrolled line starting at the first lo.
-  boost::container::small_vector<Span, 8> merged;
+  boost::container::small_vector<Span, 32> merged;
   for (const Span& s : arcs) {
     if (!merged.empty() && s.lo.u <= merged.back().hi.u) {
       if (s.hi.u > merged.back().hi.u) merged.back().hi = s.hi;

@@ -2,14 +2,15 @@
 
 namespace intervote {
 
-void InverseBorda::add_points(const Ballot& ballot, const std::vector<bool>& live,
+void InverseBorda::add_points(const Ballot& ballot, const std::vector<bool>* live,
                               std::vector<double>& s) const {
+  auto alive = [live](std::size_t a) { return live == nullptr || (*live)[a]; };
   std::size_t position = 1;  // first position the next group occupies
   std::size_t rank = 1;      // dense rank of the next group
   for (const auto& group : ballot.order) {
     std::size_t k = 0;
     for (std::size_t a : group)
-      k += live[a] ? 1 : 0;
+      k += alive(a) ? 1 : 0;
     if (k == 0) continue;
     double points = 0;
     switch (ties_) {
@@ -24,7 +25,7 @@ void InverseBorda::add_points(const Ballot& ballot, const std::vector<bool>& liv
         break;
     }
     for (std::size_t a : group)
-      if (live[a]) s[a] += points;
+      if (alive(a)) s[a] += points;
     position += k;
     ++rank;
   }
@@ -32,9 +33,8 @@ void InverseBorda::add_points(const Ballot& ballot, const std::vector<bool>& liv
 
 std::vector<double> InverseBorda::tally(const Profile& p) const {
   std::vector<double> s(p.alternatives, 0.0);
-  const std::vector<bool> all(p.alternatives, true);
   for (const Ballot& b : p.ballots)
-    add_points(b, all, s);
+    add_points(b, nullptr, s);
   return s;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "intervote/detail/small_vector.hpp"
 #include "intervote/error.hpp"
 
 namespace intervote {
@@ -17,7 +18,7 @@ void expand_jokers(const Alternative& a, const Flags& joker,
                    const std::vector<std::vector<Interval>>& values, std::size_t behavior,
                    std::size_t proposal, std::vector<Candidate>& out) {
   Box box = a.box;
-  std::vector<std::size_t> at(box.size(), 0);
+  boost::container::small_vector<std::size_t, 8> at(box.size(), 0);
   for (;;) {
     for (std::size_t i = 0; i < box.size(); ++i)
       if (joker[i]) box[i] = values[i][at[i]];
@@ -37,10 +38,33 @@ void expand_jokers(const Alternative& a, const Flags& joker,
 Proposals propose(const Domain& d, const std::vector<Behavior>& behaviors, AlternativeForm form,
                   Indifference indifference, const std::optional<Point>& current) {
   Proposals p;
-  p.preferred.resize(behaviors.size());
+  ProposalBuffers buffers;
+  propose_into(d, behaviors, form, indifference, current, p, buffers);
+  return p;
+}
+
+void propose_into(const Domain& d, const std::vector<Behavior>& behaviors, AlternativeForm form,
+                  Indifference indifference, const std::optional<Point>& current, Proposals& p,
+                  ProposalBuffers& buffers) {
+  // One list per behaviour; lists no longer needed are parked in `spare` with their storage.
+  while (p.preferred.size() > behaviors.size()) {
+    buffers.spare.push_back(std::move(p.preferred.back()));
+    p.preferred.pop_back();
+  }
+  while (p.preferred.size() < behaviors.size()) {
+    if (buffers.spare.empty()) {
+      p.preferred.emplace_back();
+    } else {
+      p.preferred.push_back(std::move(buffers.spare.back()));
+      buffers.spare.pop_back();
+    }
+  }
+  p.candidates.clear();
   for (std::size_t b = 0; b < behaviors.size(); ++b) {
+    std::vector<Alternative>& list = p.preferred[b];
+    list.clear();
     for (const Alternative& given : behaviors[b].proposals) {
-      Alternative a = given;
+      Alternative& a = list.emplace_back(given);
       for (std::size_t i = 0; i < d.size(); ++i) {
         if (a.indifferent[i]) {
           if (indifference == Indifference::current) {
@@ -58,17 +82,19 @@ Proposals propose(const Domain& d, const std::vector<Behavior>& behaviors, Alter
           a.box[i] = {m, m};
         }
       }
-      p.preferred[b].push_back(std::move(a));
     }
   }
   if (indifference != Indifference::joker) {
     for (std::size_t b = 0; b < behaviors.size(); ++b)
       for (std::size_t k = 0; k < p.preferred[b].size(); ++k)
         p.candidates.push_back({b, k, p.preferred[b][k].box});
-    return p;
+    return;
   }
   // Joker: the values the alternatives give each component.
-  std::vector<std::vector<Interval>> values(d.size());
+  std::vector<std::vector<Interval>>& values = buffers.values;
+  values.resize(d.size());
+  for (auto& v : values)
+    v.clear();
   for (const auto& list : p.preferred)
     for (const Alternative& a : list)
       for (std::size_t i = 0; i < d.size(); ++i)
@@ -85,7 +111,6 @@ Proposals propose(const Domain& d, const std::vector<Behavior>& behaviors, Alter
   for (std::size_t b = 0; b < behaviors.size(); ++b)
     for (std::size_t k = 0; k < p.preferred[b].size(); ++k)
       expand_jokers(p.preferred[b][k], p.preferred[b][k].indifferent, values, b, k, p.candidates);
-  return p;
 }
 
 std::optional<Point> median_point(const Region& r) {
@@ -95,9 +120,13 @@ std::optional<Point> median_point(const Region& r) {
 
 std::optional<Point> median_point(const Region& r, const Box& hull) {
   if (r.empty()) return std::nullopt;
-  Point m = midpoint(r.domain(), hull);
+  const Domain& d = r.domain();
+  thread_local Point m;  // the midpoint, a per-thread buffer: only the answer is allocated
+  m.resize(d.size());
+  for (std::size_t i = 0; i < d.size(); ++i)
+    m[i] = midpoint(d[i], hull[i]);
   if (r.contains(m)) return m;
-  return r.nearest(m);
+  return r.nearest(m);  // not in the region (not convex): its nearest point
 }
 
 }  // namespace intervote

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "intervote/detail/small_vector.hpp"
+
 #include "intervote/approval_voting.hpp"
 #include "intervote/baldwin.hpp"
 #include "intervote/copeland.hpp"
@@ -17,23 +19,24 @@ namespace intervote {
 
 std::vector<double> VotingRule::scores(const Profile& p) const {
   // Every ballot ranks every alternative exactly once.
-  std::vector<std::size_t> seen(p.alternatives, 0);
+  boost::container::small_vector<std::size_t, 64> seen(p.alternatives, 0);
   for (std::size_t b = 0; b < p.ballots.size(); ++b) {
-    const std::string field = "ballots[" + std::to_string(b) + "]";
+    // Built only on failure: this runs on every decision.
+    auto field = [b] { return "ballots[" + std::to_string(b) + "]"; };
     std::size_t counted = 0;
     for (const auto& group : p.ballots[b].order)
       for (std::size_t a : group) {
         if (a >= p.alternatives)
-          throw InputError(field, "ranks alternative " + std::to_string(a) + " of " +
-                                      std::to_string(p.alternatives));
+          throw InputError(field(), "ranks alternative " + std::to_string(a) + " of " +
+                                        std::to_string(p.alternatives));
         if (seen[a] == b + 1)
-          throw InputError(field, "ranks alternative " + std::to_string(a) + " twice");
+          throw InputError(field(), "ranks alternative " + std::to_string(a) + " twice");
         seen[a] = b + 1;
         ++counted;
       }
     if (counted != p.alternatives)
-      throw InputError(field, "ranks " + std::to_string(counted) + " alternatives, not " +
-                                  std::to_string(p.alternatives));
+      throw InputError(field(), "ranks " + std::to_string(counted) + " alternatives, not " +
+                                    std::to_string(p.alternatives));
   }
   if (needs_measures() && p.measures == nullptr)
     throw InputError("vote.rule", std::string(name()) +

@@ -18,8 +18,8 @@ using Point = std::vector<double>;
 // A closed box, one interval per component in domain order. Up to 4 components are stored
 // inline, so the box algebra of the paper's 2-component actions does not touch the heap.
 using Box = boost::container::small_vector<Interval, 4>;
-// Boxes of one region: a single box is stored inline.
-using BoxList = boost::container::small_vector<Box, 1>;
+// Boxes of one region: up to two (a box cut once by a forbidden corner) are stored inline.
+using BoxList = boost::container::small_vector<Box, 2>;
 
 // Checks a box built in C++: one interval per component, finite, lo <= hi, an arc stored as
 // Interval says (lo in [min, min + P), width at most P); with `within_domain` also inside the
@@ -45,6 +45,8 @@ void for_each_grid_point(const Domain& d, const Box& b, int n,
                          const std::function<void(const Point&)>& f);
 // Euclidean distance with each component divided by its width (geodesic on circles).
 double normalized_distance(const Domain& d, const Point& a, const Point& b);
+// normalized_distance(d, nearest(d, b, x), x), without making the point.
+double normalized_distance(const Domain& d, const Box& b, const Point& x);
 
 // Whether forbidding r changes a: on every component r meets a, and not only in a point of a
 // wider interval. When it does not, cl(a \ r) is a itself.
@@ -58,10 +60,19 @@ bool inside(const Domain& d, const Box& a, const Box& k);
 void subtract(const Domain& d, const Box& a, const Box& r, BoxList& out);
 // a ∩ k, appended to `out` (several boxes only when an arc meets an arc twice).
 void intersect(const Domain& d, const Box& a, const Box& k, BoxList& out);
+// A union of boxes restricted by one box: cl(boxes \ r) and boxes ∩ k, into `out` (cleared
+// first). False, with `out` untouched, when the restriction changes nothing: then the result is
+// `boxes` itself. What BoxRegion::forbid and keep compute.
+bool forbid_boxes(const Domain& d, std::span<const Box> boxes, const Box& r, BoxList& out);
+bool keep_boxes(const Domain& d, std::span<const Box> boxes, const Box& k, BoxList& out);
+// The boxes of a list as a span (boost's small_vector does not convert by itself).
+inline std::span<const Box> as_span(const BoxList& boxes) {
+  return {boxes.data(), boxes.size()};
+}
 // The interval hull of boxes (the smallest box containing them all).
 Box hull(const Domain& d, std::span<const Box> boxes);
 inline Box hull(const Domain& d, const BoxList& boxes) {
-  return hull(d, std::span<const Box>(boxes.data(), boxes.size()));
+  return hull(d, as_span(boxes));
 }
 
 // Canonical order of boxes (DESIGN §3.3): lower bounds lexicographically in component order,

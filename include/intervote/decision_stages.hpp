@@ -22,19 +22,30 @@ class VotingRule;
 // (benchmarks/workload_benchmark.cpp). Each reads the earlier phases' results and writes only
 // its own.
 
-// 2. restrict: every behaviour's restrictions, in order, on every candidate's box. regions[j]
-// belongs to candidates[j]; vetoes get one entry per restriction. Throws LimitError when more
-// than `cap` cells are held at once.
+// What the restriction phase leaves of each candidate. When every restriction is a box (the box
+// path) a candidate stays a list of boxes until it is summarised, so that no region is built
+// only to be cut again or split into pieces; otherwise it is a region. Reused from decision to
+// decision, its buffers keep their capacity (the lists are never shrunk: `size` counts them).
+struct Restricted {
+  bool box_path = false;
+  std::size_t size = 0;            // candidates
+  std::vector<RegionPtr> regions;  // !box_path: regions[j] of candidates[j]
+  std::vector<BoxList> boxes;      // box_path: boxes[j] of candidates[j], canonical order
+  BoxList spare;                   // box_path: where one restriction's result is built
+};
+
+// 2. restrict: every behaviour's restrictions, in order, on every candidate's box; vetoes get
+// one entry per restriction. Throws LimitError when more than `cap` cells are held at once.
 void restrict_candidates(const std::shared_ptr<const Domain>& domain,
                          const std::vector<Candidate>& candidates,
-                         const std::vector<Behavior>& behaviors, std::size_t cap,
-                         std::vector<RegionPtr>& regions, std::vector<Veto>& vetoes);
+                         const std::vector<Behavior>& behaviors, std::size_t cap, Restricted& out,
+                         std::vector<Veto>& vetoes);
 
-// 3. summarise: the non-empty regions become agenda entries under the split policy (and the
+// 3. summarise: the non-empty candidates become agenda entries under the split policy (and the
 // `before` transform), in canonical order with their piece numbers. Throws LimitError past `cap`
 // entries.
 std::vector<AgendaItem> summarise(const std::shared_ptr<const Domain>& domain, const Options& o,
-                                  const Proposals& proposed, const std::vector<RegionPtr>& regions,
+                                  const Proposals& proposed, const Restricted& restricted,
                                   const std::vector<Behavior>& behaviors);
 
 // 4. elicit: every behaviour measures every agenda entry and ranks the agenda by its measure.

@@ -12,9 +12,9 @@ class InverseBorda final : public VotingRule {
 
   std::string_view name() const override { return "inverse-borda"; }
   bool lower_wins() const override { return true; }
-  // The points of one ballot restricted to the alternatives with live[a] (the others removed,
-  // as elimination rules need), added to s.
-  void add_points(const Ballot& ballot, const std::vector<bool>& live,
+  // The points of one ballot restricted to the alternatives with (*live)[a] (the others
+  // removed, as elimination rules need; nullptr: all), added to s.
+  void add_points(const Ballot& ballot, const std::vector<bool>* live,
                   std::vector<double>& s) const;
 
  private:

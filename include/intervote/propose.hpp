@@ -32,6 +32,17 @@ struct Proposals {
 Proposals propose(const Domain& d, const std::vector<Behavior>& behaviors, AlternativeForm form,
                   Indifference indifference, const std::optional<Point>& current);
 
+// Buffers that propose_into keeps between calls (ActionSelector::decide holds one per thread):
+// once grown to the largest decision, proposing allocates nothing.
+struct ProposalBuffers {
+  std::vector<std::vector<Alternative>> spare;  // lists of behaviours beyond the current count
+  std::vector<std::vector<Interval>> values;    // joker: the values of each component
+};
+// The same as propose, into `out`, reusing its storage and `buffers`.
+void propose_into(const Domain& d, const std::vector<Behavior>& behaviors, AlternativeForm form,
+                  Indifference indifference, const std::optional<Point>& current, Proposals& out,
+                  ProposalBuffers& buffers);
+
 // The median of a region's hull, repaired into the region (its nearest point) when the region
 // is not convex: the median-before transform and the median point selector.
 std::optional<Point> median_point(const Region& r);

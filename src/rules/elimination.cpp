@@ -15,7 +15,7 @@ std::vector<double> eliminate(
   for (std::size_t remaining = n; remaining > 1;) {
     std::vector<double> totals(n, 0.0);
     for (const Ballot& b : p.ballots)
-      borda.add_points(b, live, totals);
+      borda.add_points(b, &live, totals);
     const std::vector<bool> out = leaves(totals, live);
     std::size_t leaving = 0;
     for (std::size_t a = 0; a < n; ++a)

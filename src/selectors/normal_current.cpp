@@ -34,7 +34,8 @@ std::optional<Point> NormalCurrentSelector::select(const SelectionContext& ctx, 
     }
     if (ctx.region.contains(p)) return p;
   }
-  return c;  // the current value lies in the region
+  p.assign(c.begin(), c.end());  // the current value lies in the region
+  return p;
 }
 
 }  // namespace intervote

@@ -108,6 +108,7 @@ TEST(sim_behaviors, IntervalMethodsProposeIntervals) {
   for (const char* name :
        {"median-before", "median-after", "one-of-result", "exact-median-after"}) {
     SCOPED_TRACE(name);
+    if (!intervote::sim::available(method_by_name(name))) continue;  // a build without NLopt
     const auto bs = step_behaviors(method_by_name(name));
     ASSERT_EQ(bs.size(), 4u);
     EXPECT_EQ(bs[0].name, "GoFast");

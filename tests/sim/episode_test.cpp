@@ -195,6 +195,7 @@ TEST(sim_episode, DefaultEpisodeOfEveryMethodRunsToTheEnd) {
   const SimConfig c;
   for (const std::string& name : intervote::sim::builtin_method_names()) {
     SCOPED_TRACE(name);
+    if (!intervote::sim::available(method_by_name(name))) continue;  // a build without NLopt
     const RunResult r = intervote::sim::run_episode(c, method_by_name(name), 15, 4, 2024);
     EXPECT_EQ(r.method, name);
     EXPECT_EQ(r.rate, 15);
