@@ -16,6 +16,7 @@
 #include "intervote/box_restriction.hpp"
 #include "intervote/cgal/polygon_restriction.hpp"
 #include "paper_situation.hpp"
+#include "sector_polygon.hpp"
 
 namespace {
 
@@ -97,13 +98,9 @@ std::vector<Situation> situations(Obstacle kind) {
   return iv::bench::make_situations(
       false, [kind](const iv::bench::Obstacle& o) -> iv::RestrictionPtr {
         if (kind == Obstacle::box) return iv::bench::sector_box(o);
+        if (kind == Obstacle::box_as_polygon) return iv::bench::sector_polygon(o);
         // Headings as polygon coordinates unrolled from the bearing: the restriction maps them.
         const double lo = o.bearing - o.half, hi = o.bearing + o.half, near = o.near;
-        if (kind == Obstacle::box_as_polygon)
-          return std::make_shared<PolygonRestriction>(
-              motion(), std::array<std::string, 2>{"speed", "heading"},
-              Ring{{near, lo}, {3, lo}, {3, hi}, {near, hi}}, std::vector<Ring>{},
-              PolygonRestriction::Mode::forbid);
         // The coupled set: the sector narrows as the speed grows past the obstacle.
         return std::make_shared<PolygonRestriction>(
             motion(), std::array<std::string, 2>{"speed", "heading"},
