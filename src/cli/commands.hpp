@@ -16,5 +16,6 @@ Command add_vote(CLI::App& app);
 Command add_experiment(CLI::App& app);
 Command add_merge(CLI::App& app);
 Command add_export(CLI::App& app);
+Command add_growth(CLI::App& app);
 
 }  // namespace intervote::cli

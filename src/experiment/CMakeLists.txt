@@ -4,6 +4,8 @@ find_package(SQLite3 REQUIRED)
 
 add_library(intervote_experiment
   csv_export.cpp
+  growth.cpp
+  growth_report.cpp
   merge.cpp
   plan.cpp
   progress.cpp

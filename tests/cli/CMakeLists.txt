@@ -14,3 +14,9 @@ add_test(NAME package_consumer
                  "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
                  "-DLINK_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -P ${PROJECT_SOURCE_DIR}/tests/consumer/run_consumer.cmake)
+if(TARGET intervote_cgal)
+  target_compile_definitions(test_cli PRIVATE INTERVOTE_TEST_HAVE_CGAL)
+endif()
+if(TARGET intervote_nlopt)
+  target_compile_definitions(test_cli PRIVATE INTERVOTE_TEST_HAVE_NLOPT)
+endif()

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -330,4 +331,104 @@ TEST(CliUsage, HelpVersionAndMissingCommand) {
   EXPECT_EQ(r.status, 2);
   r = run("frobnicate");
   EXPECT_EQ(r.status, 2);
+}
+
+// intervote growth through the binary: hand-counted agendas in the CSV, the cap reported as a
+// row (exit 0), the same CSV for the same seed but for the time and memory columns, and bad
+// values named with exit status 2.
+namespace {
+
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    rows.emplace_back();
+    std::stringstream s(line);
+    for (std::string f; std::getline(s, f, ',');)
+      rows.back().push_back(f);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(CliGrowth, CountsCapAndDeterminism) {
+  const std::string csv = ::testing::TempDir() + "intervote_growth_" + std::to_string(getpid());
+  // 3 slabs round-robin over two components: 3 x 2 boxes, each a piece; whole: one entry.
+  Outcome r =
+      run("growth --shapes interval,box --placements adversarial --components 2 "
+          "--restrictions 3,8 --policies pieces,whole --agenda-cap 24 --csv " +
+          csv);
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto rows = csv_rows(slurp(csv));
+  ASSERT_EQ(rows.size(), 1u + 2 * 2 * 2);
+  EXPECT_EQ(rows[0][0], "shape");
+  EXPECT_EQ(rows[0][7], "entries");
+  // interval/pieces/3, interval/pieces/8 (5 x 5 = 25 boxes > 24: the cap), interval/whole/3, …
+  EXPECT_EQ(rows[1][3] + "/" + rows[1][4] + "/" + rows[1][7] + "/" + rows[1][8], "pieces/3/6/6");
+  EXPECT_EQ(rows[2][6], "cap");
+  EXPECT_NE(rows[2].back().find("agenda cap of 24 exceeded"), std::string::npos);
+  EXPECT_EQ(rows[3][3] + "/" + rows[3][7] + "/" + rows[3][8], "whole/1/6");
+  EXPECT_FALSE(rows[1][11].empty());  // the program counts its heap
+  // Box holes over two components: 1 + 3 (2 * 2 - 1) = 10 boxes, one piece.
+  EXPECT_EQ(rows[5][0] + "/" + rows[5][3] + "/" + rows[5][7] + "/" + rows[5][8], "box/pieces/1/10");
+  EXPECT_NE(r.out.find("| interval | adversarial | 2 | pieces | 6 | cap |"), std::string::npos)
+      << r.out;
+
+  const std::string args =
+      "growth --shapes interval,box --components 1,3 --restrictions 1..3,20 --repeats 2 "
+      "--seed 5 --csv ";
+  ASSERT_EQ(run(args + csv).status, 0);
+  auto a = csv_rows(slurp(csv));
+  ASSERT_EQ(run(args + csv).status, 0);
+  auto b = csv_rows(slurp(csv));
+  ASSERT_EQ(a.size(), 1u + 2 * 2 * 2 * 4 * 4 * 2);
+  for (auto* t : {&a, &b})
+    for (auto& row : *t)
+      row[10] = row[11] = "";  // micros, peak_bytes
+  EXPECT_EQ(a, b);
+  std::remove(csv.c_str());
+}
+
+#if defined(INTERVOTE_TEST_HAVE_CGAL) && defined(INTERVOTE_TEST_HAVE_NLOPT)
+// Polygon bands alternate between x1 and x2: k bands give (ceil(k/2) + 1)(floor(k/2) + 1)
+// pieces, also with a free third component; the predicate slabs of depth <= 2 lie on the
+// paving's grid (1/64), so they split [0, 1] exactly: 3 slabs, 4 pieces.
+TEST(CliGrowth, PolygonAndNonlinearShapes) {
+  const std::string csv = ::testing::TempDir() + "intervote_growth_s_" + std::to_string(getpid());
+  Outcome r =
+      run("growth --shapes polygon,nonlinear --placements adversarial --components 1..3 "
+          "--restrictions 3 --policies pieces --csv " +
+          csv);
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto rows = csv_rows(slurp(csv));
+  ASSERT_EQ(rows.size(), 1u + 2 * 3);
+  EXPECT_EQ(rows[1][6], "skipped");  // a polygon over one component
+  EXPECT_NE(rows[1].back().find("two components"), std::string::npos);
+  EXPECT_EQ(rows[2][7], "6");
+  EXPECT_EQ(rows[3][7], "6");
+  EXPECT_EQ(rows[4][7], "4");  // nonlinear, n = 1
+  std::remove(csv.c_str());
+}
+#endif
+
+TEST(CliGrowth, BadValuesExitTwo) {
+  const std::string csv = ::testing::TempDir() + "intervote_growth_e_" + std::to_string(getpid());
+  expect_input_error(run("growth --restrictions 0 --csv " + csv), "restrictions");
+  expect_input_error(run("growth --restrictions 1,x --csv " + csv), "restrictions");
+  expect_input_error(run("growth --restrictions 1, --csv " + csv), "restrictions");
+  expect_input_error(run("growth --components 3..1 --csv " + csv), "components");
+  expect_input_error(run("growth --components 1..40 --csv " + csv), "components");
+  expect_input_error(run("growth --shapes hexagon --csv " + csv), "shapes");
+  expect_input_error(run("growth --policies split --csv " + csv), "policies");
+  expect_input_error(run("growth --placements nested --csv " + csv), "placements");
+  expect_input_error(run("growth --repeats 0 --csv " + csv), "repeats");
+  expect_input_error(run("growth --agenda-cap 0 --csv " + csv), "agenda-cap");
+  expect_input_error(run("growth --shapes box --csv /nonexistent/dir/g.csv"), "csv");
+  EXPECT_EQ(run("growth").status, 2);  // --csv is required
+  const Outcome help = run("growth --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("--agenda-cap"), std::string::npos);
+  EXPECT_NE(help.out.find("the other components unrestricted"), std::string::npos);
+  std::remove(csv.c_str());
 }

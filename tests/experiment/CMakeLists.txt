@@ -29,3 +29,10 @@ add_test(NAME experiment_end_to_end
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end.sh $<TARGET_FILE:intervote>
                  ${INTERVOTE_PYTHON} ${PROJECT_SOURCE_DIR}/benchmarks/plot_experiment.py)
 set_tests_properties(experiment_end_to_end PROPERTIES TIMEOUT 120)
+
+# The growth sweep (intervote growth's library part) on hand-counted cases.
+experiment_test(test_experiment_growth growth_test.cpp)
+experiment_test(test_experiment_growth_plot growth_plot_test.cpp)
+target_compile_definitions(test_experiment_growth_plot PRIVATE
+  INTERVOTE_PYTHON="${INTERVOTE_PYTHON}"
+  INTERVOTE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/benchmarks/plot_growth.py")
