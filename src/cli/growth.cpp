@@ -92,7 +92,8 @@ experiment::GrowthSolvers solvers() {
 int run(const GrowthArgs& a) {
   experiment::GrowthOptions o;
   o.solvers = solvers();
-  if (!a.restrictions.empty()) o.restrictions = counts(a.restrictions, "restrictions", 4096);
+  if (!a.restrictions.empty())
+    o.restrictions = o.solver_restrictions = counts(a.restrictions, "restrictions", 4096);
   if (!a.components.empty()) o.components = counts(a.components, "components", 16);
   if (!a.shapes.empty()) {
     o.shapes.clear();
@@ -151,9 +152,11 @@ Command add_growth(CLI::App& app) {
       "agenda entries, cells, time and peak heap, or the agenda cap hit. Writes CSV, prints a "
       "summary table (docs/benchmarks.md).");
   sub->add_option("--restrictions", a->restrictions,
-                  "restriction counts k, a list or range (default 1,2,4,8,16,32,64,128,256)");
+                  "restriction counts k, a list or range, for every shape (default "
+                  "1,2,4,8,16,32,64,128,256 for interval and box, 1,2,4,8,16 for polygon and "
+                  "nonlinear, which cost 100-1000x a box per restriction)");
   sub->add_option("--components", a->components,
-                  "numbers of components n, e.g. 1..6 or 1,3 (default 1..6)");
+                  "numbers of components n, e.g. 1..6 or 1,3 (default 1..3)");
   sub->add_option("--shapes", a->shapes,
                   "forbidden sets: interval (one component, Table 1), box (every component), "
                   "polygon (over x1, x2; the other components unrestricted; skipped for n = 1; "

@@ -1,5 +1,6 @@
 #include "intervote/experiment/growth.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <chrono>
@@ -63,9 +64,9 @@ RestrictionPtr forbid_box(const std::shared_ptr<const Domain>& d, Box b) {
 //   box        the j-th forbids nested(j) on x1 × [1/4, 3/4] on the others: a hole strictly
 //              inside one box of the region (every earlier hole is in another x1 slab), which
 //              peels it into 2n boxes; the region stays one piece when n >= 2;
-//   polygon    the j-th is a thin parallelogram crossing the whole domain, slanted by a quarter
-//              of its width, around nested(j / 2) on x1 (j even) or x2 (j odd): the polygon
-//              form of the interval slabs over two components, (k_1 + 1)(k_2 + 1) pieces;
+//   polygon    the j-th is a band crossing the whole domain within the slab nested(j / 2) on x1
+//              (j even) or x2 (j odd), its waist narrowed by oblique edges: the polygon form
+//              of the interval slabs over two components, (k_1 + 1)(k_2 + 1) pieces;
 //   nonlinear  the interval slabs as predicates, abs(x_c - centre) <= half.
 RestrictionPtr adversarial(const std::shared_ptr<const Domain>& d, GrowthShape shape, std::size_t j,
                            const GrowthSolvers& solvers) {
@@ -83,14 +84,17 @@ RestrictionPtr adversarial(const std::shared_ptr<const Domain>& d, GrowthShape s
     }
     case GrowthShape::polygon: {
       const Interval v = nested(j / 2);
-      const double slant = (v.hi - v.lo) / 8;
-      // Along the band from below the domain (-1/4) to above it (5/4).
-      GrowthRing ring{
-          {v.lo - slant, -0.25}, {v.hi - slant, -0.25}, {v.hi + slant, 1.25}, {v.lo + slant, 1.25}};
-      if (j % 2 == 1) {  // the same band across x1: swap the axes (and keep it counter-clockwise)
+      const double waist = (v.hi - v.lo) / 4;
+      // A band within the slab v, from below the domain (-1/4) to above it (5/4), narrowed to
+      // half its width at 1/2 by oblique edges: within the slab (so the bands are as disjoint as
+      // the intervals) and no union of boxes.
+      GrowthRing ring{{v.lo, -0.25}, {v.hi, -0.25}, {v.hi - waist, 0.5},
+                      {v.hi, 1.25},  {v.lo, 1.25},  {v.lo + waist, 0.5}};
+      if (j % 2 == 1) {  // the same band across x1: swap the axes, and reverse to keep the
+                         // ring counter-clockwise
         for (auto& p : ring)
           std::swap(p[0], p[1]);
-        std::swap(ring[1], ring[3]);
+        std::reverse(ring.begin() + 1, ring.end());
       }
       return solvers.polygon(d, ring);
     }
@@ -251,11 +255,10 @@ std::vector<GrowthRow> run_growth(const GrowthOptions& options,
   require_list(options.shapes, "shapes");
   require_list(options.policies, "policies");
   require_list(options.placements, "placements");
-  std::size_t most = 0;
-  for (std::size_t k : options.restrictions) {
-    if (k < 1 || k > 4096) throw InputError("restrictions", "each must be in [1, 4096]");
-    most = std::max(most, k);
-  }
+  require_list(options.solver_restrictions, "restrictions");
+  for (const auto* list : {&options.restrictions, &options.solver_restrictions})
+    for (std::size_t k : *list)
+      if (k < 1 || k > 4096) throw InputError("restrictions", "each must be in [1, 4096]");
   for (std::size_t n : options.components)
     if (n < 1 || n > 16) throw InputError("components", "each must be in [1, 16]");
   if (options.repeats < 1 || options.repeats > 1000)
@@ -271,12 +274,15 @@ std::vector<GrowthRow> run_growth(const GrowthOptions& options,
     for (GrowthPlacement placement : options.placements)
       for (std::size_t n : options.components)
         for (std::size_t repeat = 0; repeat < options.repeats; ++repeat) {
+          const bool solver = shape == GrowthShape::polygon || shape == GrowthShape::nonlinear;
+          const auto& counts = solver ? options.solver_restrictions : options.restrictions;
           const std::string why = unavailable(shape, n, options.solvers);
           std::vector<RestrictionPtr> series;
           if (why.empty())
-            series = growth_restrictions(growth_domain(n), shape, placement, repeat, most, options);
+            series = growth_restrictions(growth_domain(n), shape, placement, repeat,
+                                         *std::max_element(counts.begin(), counts.end()), options);
           for (SplitPolicy policy : options.policies)
-            for (std::size_t k : options.restrictions) {
+            for (std::size_t k : counts) {
               const GrowthCase c{shape, placement, n, policy, k, repeat};
               if (!why.empty()) {
                 GrowthRow row;

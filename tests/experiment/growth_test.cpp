@@ -200,7 +200,7 @@ TEST(growth, RandomIntervalsOnOneComponentMatchAnIndependentCount) {
 TEST(growth, ShapesWithoutTheirSolverAreSkipped) {
   GrowthOptions o;
   o.components = {1, 2};
-  o.restrictions = {2};
+  o.restrictions = o.solver_restrictions = {2};
   o.policies = {SplitPolicy::pieces};
   o.placements = {GrowthPlacement::adversarial};
   const auto rows = run_growth(o);

@@ -50,8 +50,12 @@ struct HeapMeter {
 };
 
 struct GrowthOptions {
+  // Restriction counts of the interval and box shapes, and of the polygon and nonlinear ones:
+  // those cost 100 to 1000 times a box per restriction (docs/benchmarks.md), and a paving
+  // refines every earlier cell under every restriction again, so k of them cost ~k^2.
   std::vector<std::size_t> restrictions{1, 2, 4, 8, 16, 32, 64, 128, 256};
-  std::vector<std::size_t> components{1, 2, 3, 4, 5, 6};
+  std::vector<std::size_t> solver_restrictions{1, 2, 4, 8, 16};
+  std::vector<std::size_t> components{1, 2, 3};
   std::vector<GrowthShape> shapes{GrowthShape::interval, GrowthShape::box, GrowthShape::polygon,
                                   GrowthShape::nonlinear};
   std::vector<SplitPolicy> policies{SplitPolicy::boxes, SplitPolicy::pieces, SplitPolicy::whole,
