@@ -33,7 +33,10 @@ Outcome plot(const std::string& arguments) {
 }
 
 std::string quoted(const std::filesystem::path& p) {
-  return "'" + p.string() + "'";
+  std::string out(1, '\'');
+  out += p.string();
+  out += '\'';
+  return out;
 }
 
 }  // namespace
