@@ -108,7 +108,11 @@ def plot(groups, outdir):
                 if capped:
                     ax.plot(xs[-1:], ys[-1:], color=colour[n], marker="x", markersize=7)
             ax.set_xscale("log", base=2)
-            ax.set_yscale("log")
+            if column in ("entries", "cells"):
+                ax.set_yscale("symlog", linthresh=1)  # logarithmic above 1; 0 (locked) shows
+                ax.set_ylim(bottom=0)
+            else:
+                ax.set_yscale("log")
             ax.set_title(f"{panel[0]}, {panel[1]}", fontsize="medium")
             ax.grid(True, alpha=0.3, which="both")
             ax.set_xlabel("restrictions")
@@ -125,7 +129,7 @@ def plot(groups, outdir):
                               label="next count hits the cap"))
         fig.legend(handles=handles, loc="lower center", ncol=min(len(handles), 6),
                    fontsize="small", frameon=False)
-        fig.tight_layout(rect=(0, 0.8 / (3.2 * nrows + 0.8) * 1.3, 1, 1))
+        fig.tight_layout(rect=(0, 0.6 / (3.2 * nrows + 0.8), 1, 1))
         for ext in ("png", "svg"):
             path = os.path.join(outdir, f"{name}.{ext}")
             fig.savefig(path, dpi=120, metadata={"Date": None} if ext == "svg" else None)
