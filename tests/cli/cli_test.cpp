@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -392,22 +393,29 @@ TEST(CliGrowth, CountsCapAndDeterminism) {
 
 #if defined(INTERVOTE_TEST_HAVE_CGAL) && defined(INTERVOTE_TEST_HAVE_NLOPT)
 // Polygon bands alternate between x1 and x2: k bands give (ceil(k/2) + 1)(floor(k/2) + 1)
-// pieces, also with a free third component; the predicate slabs of depth <= 2 lie on the
-// paving's grid (1/64), so they split [0, 1] exactly: 3 slabs, 4 pieces.
+// pieces, also with a free third component (9 bands: 6 x 5; 16: 9 x 9). The predicate slabs of
+// the first three levels have bounds on the paving's grid (1/64), so they split [0, 1] exactly:
+// 3 slabs, 4 pieces; 7 slabs, 8 pieces.
 TEST(CliGrowth, PolygonAndNonlinearShapes) {
   const std::string csv = ::testing::TempDir() + "intervote_growth_s_" + std::to_string(getpid());
   Outcome r =
       run("growth --shapes polygon,nonlinear --placements adversarial --components 1..3 "
-          "--restrictions 3 --policies pieces --csv " +
+          "--restrictions 3,7,9,16 --policies pieces --csv " +
           csv);
   ASSERT_EQ(r.status, 0) << r.err;
-  auto rows = csv_rows(slurp(csv));
-  ASSERT_EQ(rows.size(), 1u + 2 * 3);
-  EXPECT_EQ(rows[1][6], "skipped");  // a polygon over one component
-  EXPECT_NE(rows[1].back().find("two components"), std::string::npos);
-  EXPECT_EQ(rows[2][7], "6");
-  EXPECT_EQ(rows[3][7], "6");
-  EXPECT_EQ(rows[4][7], "4");  // nonlinear, n = 1
+  std::map<std::string, std::string> entries;  // "shape/n/k" -> entries or status
+  for (const auto& row : csv_rows(slurp(csv)))
+    if (row.size() > 7)
+      entries[row[0] + "/" + row[2] + "/" + row[4]] = row[6] == "ok" ? row[7] : row[6];
+  EXPECT_EQ(entries["polygon/1/3"], "skipped");  // a polygon over one component
+  for (const char* n : {"2", "3"}) {
+    EXPECT_EQ(entries[std::string("polygon/") + n + "/3"], "6");
+    EXPECT_EQ(entries[std::string("polygon/") + n + "/7"], "20");
+    EXPECT_EQ(entries[std::string("polygon/") + n + "/9"], "30");
+    EXPECT_EQ(entries[std::string("polygon/") + n + "/16"], "81");
+  }
+  EXPECT_EQ(entries["nonlinear/1/3"], "4");
+  EXPECT_EQ(entries["nonlinear/1/7"], "8");
   std::remove(csv.c_str());
 }
 #endif
