@@ -42,3 +42,14 @@ target_link_libraries(intervote_bench_workload PRIVATE intervote::core benchmark
                       intervote_warnings)
 target_compile_definitions(intervote_bench_workload PRIVATE
   INTERVOTE_WORKLOAD_FILE="${CMAKE_CURRENT_SOURCE_DIR}/data/paper-workload.json")
+
+# The recorded workload replays bit for bit (every decide/* benchmark checks it first, and
+# reports an error otherwise) and the tables come out of the JSON: a quick run of each.
+if(INTERVOTE_BUILD_TESTS)
+  set(smoke ${CMAKE_CURRENT_BINARY_DIR}/smoke)
+  add_test(NAME bench_workload_replays_and_tabulates
+           COMMAND sh -c "mkdir -p '${smoke}' && '$<TARGET_FILE:intervote_bench_workload>' \
+--benchmark_min_time=0.001 --benchmark_out='${smoke}/workload.json' \
+--benchmark_out_format=json >/dev/null && /usr/bin/python3 \
+'${CMAKE_CURRENT_SOURCE_DIR}/benchmark_tables.py' '${smoke}' | grep -q 'decision ÷ matrix'")
+endif()

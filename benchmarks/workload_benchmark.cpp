@@ -150,6 +150,10 @@ void bm_stage(benchmark::State& state, const std::string& method, Stage stage) {
     if (stage == Stage::select && !w.vote.winner) continue;  // a locked decision selects nothing
     work.push_back(std::move(w));
   }
+  if (work.empty()) {
+    state.SkipWithError("no recorded decision reaches this stage");
+    return;
+  }
   iv::Proposals proposals;
   iv::ProposalBuffers buffers;
   std::size_t i = 0;
