@@ -88,11 +88,20 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
   thread_local bool shared_in_use = false;
   std::optional<Scratch> own;
   Scratch& scratch = shared_in_use ? own.emplace() : shared;
-  struct Release {  // on every exit: the scratch holds no region past the decision
+  // On every exit: the scratch holds no region past the decision, and keeps no more than a
+  // large paper-sized decision needs (a huge one's buffers are given back).
+  struct Release {
     Scratch& s;
     bool owner;
     ~Release() {
-      s.restricted.regions.clear();
+      constexpr std::size_t kKeep = 1024;  // candidates, boxes of one candidate
+      Restricted& r = s.restricted;
+      r.regions.clear();
+      if (r.boxes.size() > kKeep) r.boxes = {};
+      for (BoxList& l : r.boxes)
+        if (l.capacity() > kKeep) l = BoxList{};
+      if (r.spare.capacity() > kKeep) r.spare = BoxList{};
+      if (s.proposed.candidates.capacity() > kKeep) s.proposed = Proposals{};
       if (owner) shared_in_use = false;
     }
   } release{scratch, !shared_in_use};
