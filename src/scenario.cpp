@@ -1,5 +1,6 @@
 #include "intervote/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -145,10 +146,22 @@ Options ScenarioReader::read_options(const json& j, const std::string& field, Op
       if (b < 1 || b > 1000000000) throw InputError(member(sf, "budget"), "must be in [1, 1e9]");
       o.select.budget = static_cast<int>(b);
     }
-    if (auto it = selectors_.find(o.select.method); it != selectors_.end())
+    if (auto it = selectors_.find(o.select.method); it != selectors_.end()) {
       o.select.custom = it->second(o.select, sf);
-    else
-      make_point_selector(o.select, sf);  // an unknown method names its field
+    } else {
+      const auto core = point_selector_names();
+      if (std::find(core.begin(), core.end(), o.select.method) == core.end()) {
+        std::string known;
+        for (auto n : core)
+          known += (known.empty() ? "" : ", ") + std::string(n);
+        for (const auto& [n, factory] : selectors_)
+          known += ", " + n;
+        throw InputError(member(sf, "method"),
+                         "unknown point selector '" + o.select.method + "' (" + known + ")");
+      }
+      make_point_selector(o.select, sf);  // checks sigma and budget
+      o.select.custom = nullptr;          // the core's selector, not a base's custom one
+    }
   }
   return o;
 }

@@ -22,6 +22,7 @@
 #include "intervote/sim/episode.hpp"
 #include "intervote/sim/method.hpp"
 #include "intervote/sim/trace.hpp"
+#include "reader.hpp"
 
 namespace intervote::cli {
 
@@ -91,7 +92,7 @@ int run(const ExperimentArgs& a) {
   std::vector<std::string> chosen = sim::paper_method_names();
   if (cfg.contains("methods")) {
     chosen.clear();
-    for (const sim::Method& m : sim::read_methods(cfg["methods"], "methods")) {
+    for (const sim::Method& m : sim::read_methods(cfg["methods"], "methods", make_reader())) {
       chosen.push_back(m.name);
       bool builtin = false;
       for (const sim::Method& k : known)

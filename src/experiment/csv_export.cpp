@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -32,19 +33,25 @@ std::string field(std::string_view text) {
   return out + '"';
 }
 
+// An empty field for NULL.
+std::string nullable(const std::optional<double>& v) {
+  return v ? number(*v) : std::string();
+}
+
 }  // namespace
 
 void write_runs_csv(const Store& store, std::ostream& out) {
   out << "experiment,experiment_seed,method,rate,run,seed,success,steps,locked_no_action,"
          "locked_blocked,decision_us_mean,decision_us_median,decision_us_max,agenda_mean,"
-         "agenda_max\n";
+         "agenda_max,smoothness,clearance_min\n";
   for (const ExperimentRecord& e : store.experiments())
     for (const sim::RunResult& r : store.runs(e.id))
       out << e.id << ',' << e.seed << ',' << field(r.method) << ',' << number(r.rate) << ','
           << r.run << ',' << r.seed << ',' << (r.success ? 1 : 0) << ',' << r.steps << ','
           << r.locked_no_action << ',' << r.locked_blocked << ',' << number(r.decision_us_mean)
           << ',' << number(r.decision_us_median) << ',' << number(r.decision_us_max) << ','
-          << number(r.agenda_mean) << ',' << r.agenda_max << '\n';
+          << number(r.agenda_mean) << ',' << r.agenda_max << ',' << nullable(r.smoothness) << ','
+          << nullable(r.clearance_min) << '\n';
 }
 
 void write_experiments_csv(const Store& store, std::ostream& out) {
@@ -56,15 +63,12 @@ void write_experiments_csv(const Store& store, std::ostream& out) {
 
 void write_steps_csv(const Store& store, std::ostream& out) {
   out << "experiment,method,rate,run,step,x,y,speed,heading,lock,decision_us,agenda\n";
-  const auto optional = [](const std::optional<double>& v) {
-    return v ? number(*v) : std::string();
-  };
   for (const ExperimentRecord& e : store.experiments())
     for (const sim::RunResult& r : store.runs(e.id))
       for (const StepRow& s : store.trace(e.id, {r.method, r.rate, r.run}))
         out << e.id << ',' << field(r.method) << ',' << number(r.rate) << ',' << r.run << ','
-            << s.step << ',' << number(s.x) << ',' << number(s.y) << ',' << optional(s.speed) << ','
-            << optional(s.heading) << ',' << to_string(s.lock) << ',' << number(s.decision_us)
+            << s.step << ',' << number(s.x) << ',' << number(s.y) << ',' << nullable(s.speed) << ','
+            << nullable(s.heading) << ',' << to_string(s.lock) << ',' << number(s.decision_us)
             << ',' << s.agenda << '\n';
 }
 

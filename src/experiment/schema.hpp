@@ -30,6 +30,8 @@ CREATE TABLE runs (
   decision_us_max REAL NOT NULL,
   agenda_mean REAL NOT NULL,
   agenda_max INTEGER NOT NULL,
+  smoothness REAL,           -- mean |heading change| between moves, degrees; NULL: < 2 moves
+  clearance_min REAL,        -- least distance to an obstacle cell; NULL: no obstacle seen
   UNIQUE (experiment, method, rate, run)
 );
 CREATE TABLE steps (
@@ -48,6 +50,7 @@ CREATE TABLE steps (
 
 inline constexpr const char* kRunColumns =
     "method, rate, run, seed, success, steps, locked_no_action, locked_blocked, "
-    "decision_us_mean, decision_us_median, decision_us_max, agenda_mean, agenda_max";
+    "decision_us_mean, decision_us_median, decision_us_max, agenda_mean, agenda_max, smoothness, "
+    "clearance_min";
 
 }  // namespace intervote::experiment

@@ -87,6 +87,8 @@ struct Store::Impl {
     r.decision_us_max = s.real(first + 10);
     r.agenda_mean = s.real(first + 11);
     r.agenda_max = to_count(s.int64(first + 12), db.label(), "runs.agenda_max");
+    r.smoothness = s.optional_real(first + 13);
+    r.clearance_min = s.optional_real(first + 14);
     return r;
   }
 
@@ -316,13 +318,13 @@ WriteOutcome Store::write_run(std::int64_t experiment, const sim::RunResult& r,
       return;
     }
     sql::Statement s(db, std::string("INSERT INTO runs (experiment, ") + kRunColumns +
-                             ") VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                             ") VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     s.bind(1, experiment).bind(2, r.method).bind(3, r.rate + 0.0).bind(4, to_int(r.run));
     s.bind(5, std::to_string(r.seed)).bind(6, std::int64_t{r.success ? 1 : 0});
     s.bind(7, to_int(r.steps)).bind(8, to_int(r.locked_no_action));
     s.bind(9, to_int(r.locked_blocked)).bind(10, r.decision_us_mean);
     s.bind(11, r.decision_us_median).bind(12, r.decision_us_max).bind(13, r.agenda_mean);
-    s.bind(14, to_int(r.agenda_max));
+    s.bind(14, to_int(r.agenda_max)).bind(15, r.smoothness).bind(16, r.clearance_min);
     s.run();
     if (trace) impl_->insert_steps(db.last_insert_rowid(), *trace);
   });
@@ -375,7 +377,8 @@ bool same_result(const sim::RunResult& a, const sim::RunResult& b) {
   return a.method == b.method && a.rate == b.rate && a.run == b.run && a.seed == b.seed &&
          a.success == b.success && a.steps == b.steps && a.locked_no_action == b.locked_no_action &&
          a.locked_blocked == b.locked_blocked && a.agenda_mean == b.agenda_mean &&
-         a.agenda_max == b.agenda_max;
+         a.agenda_max == b.agenda_max && a.smoothness == b.smoothness &&
+         a.clearance_min == b.clearance_min;
 }
 
 }  // namespace intervote::experiment

@@ -11,8 +11,8 @@ namespace intervote::experiment {
 std::vector<SummaryRow> summarize(const Store& store, std::int64_t experiment,
                                   const std::vector<std::string>& method_order) {
   struct Sums {
-    std::size_t runs = 0, successes = 0, success_steps = 0;
-    double locked_pct = 0, decision_us = 0;
+    std::size_t runs = 0, successes = 0, success_steps = 0, smooth_runs = 0, clear_runs = 0;
+    double locked_pct = 0, decision_us = 0, smoothness = 0, clearance = 0;
   };
   std::map<std::pair<std::string, double>, Sums> groups;
   for (const sim::RunResult& r : store.runs(experiment)) {
@@ -25,16 +25,26 @@ std::vector<SummaryRow> summarize(const Store& store, std::int64_t experiment,
     if (r.steps > 0)
       s.locked_pct += 100.0 * static_cast<double>(r.locked()) / static_cast<double>(r.steps);
     s.decision_us += r.decision_us_mean;
+    if (r.smoothness) {
+      ++s.smooth_runs;
+      s.smoothness += *r.smoothness;
+    }
+    if (r.clearance_min) {
+      ++s.clear_runs;
+      s.clearance += *r.clearance_min;
+    }
   }
+  const auto mean = [](double sum, std::size_t n) {
+    return n ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
+  };
 
   std::vector<SummaryRow> rows;
   for (const auto& [key, s] : groups) {
     const auto n = static_cast<double>(s.runs);
     rows.push_back({key.first, key.second, s.runs, 100.0 * static_cast<double>(s.successes) / n,
-                    s.successes
-                        ? static_cast<double>(s.success_steps) / static_cast<double>(s.successes)
-                        : std::numeric_limits<double>::quiet_NaN(),
-                    s.locked_pct / n, s.decision_us / n});
+                    mean(static_cast<double>(s.success_steps), s.successes), s.locked_pct / n,
+                    s.decision_us / n, mean(s.smoothness, s.smooth_runs),
+                    mean(s.clearance, s.clear_runs)});
   }
   const auto rank = [&](const std::string& method) {
     const auto it = std::find(method_order.begin(), method_order.end(), method);
@@ -53,17 +63,23 @@ std::string format_summary(const std::vector<SummaryRow>& rows) {
   const int w = static_cast<int>(width);
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "%-*s %6s %5s %9s %10s %9s %13s\n", w, "method", "rate", "runs",
-                "success%", "steps", "locked%", "decision_us");
+  std::snprintf(line, sizeof line, "%-*s %6s %5s %9s %10s %9s %13s %10s %9s\n", w, "method", "rate",
+                "runs", "success%", "steps", "locked%", "decision_us", "smoothness", "clearance");
   out += line;
-  for (const SummaryRow& r : rows) {
-    char steps[32];
-    if (std::isnan(r.mean_steps))
-      std::snprintf(steps, sizeof steps, "-");
+  // "-" for NaN (no run to average).
+  const auto cell = [](double v, const char* format) {
+    char text[32];
+    if (std::isnan(v))
+      std::snprintf(text, sizeof text, "-");
     else
-      std::snprintf(steps, sizeof steps, "%.1f", r.mean_steps);
-    std::snprintf(line, sizeof line, "%-*s %6g %5zu %9.1f %10s %9.2f %13.1f\n", w, r.method.c_str(),
-                  r.rate, r.runs, r.success_pct, steps, r.locked_pct, r.decision_us);
+      std::snprintf(text, sizeof text, format, v);
+    return std::string(text);
+  };
+  for (const SummaryRow& r : rows) {
+    std::snprintf(line, sizeof line, "%-*s %6g %5zu %9.1f %10s %9.2f %13.1f %10s %9s\n", w,
+                  r.method.c_str(), r.rate, r.runs, r.success_pct,
+                  cell(r.mean_steps, "%.1f").c_str(), r.locked_pct, r.decision_us,
+                  cell(r.smoothness, "%.1f").c_str(), cell(r.clearance, "%.3f").c_str());
     out += line;
   }
   return out;

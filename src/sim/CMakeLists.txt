@@ -7,6 +7,7 @@ add_library(intervote_sim
   exact_restriction.cpp
   grid.cpp
   method.cpp
+  smoothness.cpp
   world.cpp
 )
 add_library(intervote::sim ALIAS intervote_sim)

@@ -77,7 +77,8 @@ Episode::Episode(const SimConfig& config, const Method& method, double rate, std
       domain_(std::make_shared<const Domain>(action_domain(config_))),
       selector_(domain_, method_.options),
       world_(std::move(world)),
-      change_rng_(stream_seed(seed, kChange)) {
+      change_rng_(stream_seed(seed, kChange)),
+      smoothness_((*domain_)[1]) {
   require_available(method_);
   if (world_.width() != config_.width || world_.height() != config_.height)
     throw InputError("world", "size differs from the configuration's");
@@ -152,8 +153,11 @@ StepRecord Episode::step() {
       agent_.position = to;
       agent_.speed = speed;
       agent_.heading = wrap((*domain_)[1], heading);
+      if (speed > 0) smoothness_.add_move(agent_.heading);
     }
   }
+  rec.clearance = world_.clearance(agent_.position);
+  clearance_min_ = std::min(clearance_min_, rec.clearance);
   reached_ = cell_of(agent_.position) == world_.target();
   rec.position = agent_.position;
   rec.reached = reached_;
@@ -184,6 +188,8 @@ RunResult Episode::result(std::size_t run) const {
     r.agenda_mean = static_cast<double>(total) / static_cast<double>(agenda_.size());
     r.agenda_max = *std::max_element(agenda_.begin(), agenda_.end());
   }
+  r.smoothness = smoothness_.value();
+  if (std::isfinite(clearance_min_)) r.clearance_min = clearance_min_;
   return r;
 }
 

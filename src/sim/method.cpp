@@ -81,7 +81,7 @@ void require_available(const Method& m) {
                                    "this build has none (configure with NLopt and muparser)");
 }
 
-Method read_method(const json& j, const std::string& field) {
+Method read_method(const json& j, const std::string& field, const ScenarioReader& reader) {
   if (j.is_string()) return method_by_name(j.get<std::string>(), field);
   json_in::expect_object(
       j, field,
@@ -104,17 +104,18 @@ Method read_method(const json& j, const std::string& field) {
   if (j.contains("vote") && j["vote"].is_object() && j["vote"].contains("seed"))
     throw InputError(member(f("vote"), "seed"),
                      "is set by the episode, one a step from the run's seed");
-  m.options = ScenarioReader{}.read_options(j, field, m.options);
+  m.options = reader.read_options(j, field, m.options);
   return m;
 }
 
-std::vector<Method> read_methods(const json& j, const std::string& field) {
+std::vector<Method> read_methods(const json& j, const std::string& field,
+                                 const ScenarioReader& reader) {
   json_in::expect_array(j, field);
   std::vector<Method> out;
   std::set<std::string, std::less<>> names;
   for (std::size_t i = 0; i < j.size(); ++i) {
     const std::string f = element(field, i);
-    Method m = read_method(j[i], f);
+    Method m = read_method(j[i], f, reader);
     if (j[i].is_object() && is_builtin(m.name))
       throw InputError(member(f, "name"),
                        "'" + m.name + "' is a built-in method; give yours another name");

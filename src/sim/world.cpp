@@ -1,6 +1,8 @@
 #include "intervote/sim/world.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <string>
 
@@ -60,6 +62,13 @@ bool World::on_grid(Vec2 p) const {
 
 bool World::obstacle(Cell c) const {
   return on_grid(c) && occupied_[index(c)] != 0;
+}
+
+double World::clearance(Vec2 p) const {
+  double least = std::numeric_limits<double>::infinity();
+  for (const Cell& c : obstacles_)
+    least = std::min(least, near_distance(p, c));
+  return least;
 }
 
 void World::change(std::size_t count, Cell agent, Rng& rng) {

@@ -1,4 +1,4 @@
-# intervote::experiment: seeds, plan, SQLite store, runner, merge, export, and the plot script.
+# intervote::experiment: seeds, plan, SQLite store, runner, merge, export, and the plot scripts.
 find_package(SQLite3 REQUIRED)
 
 function(experiment_test name)
@@ -17,7 +17,8 @@ set(INTERVOTE_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib, fo
 experiment_test(test_experiment_plot plot_test.cpp)
 target_compile_definitions(test_experiment_plot PRIVATE
   INTERVOTE_PYTHON="${INTERVOTE_PYTHON}"
-  INTERVOTE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/benchmarks/plot_experiment.py")
+  INTERVOTE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/benchmarks/plot_experiment.py"
+  INTERVOTE_SELECTORS_SCRIPT="${PROJECT_SOURCE_DIR}/benchmarks/plot_selectors.py")
 
 # The runner and the store through the real simulator: jobs, shards, resume.
 experiment_test(test_experiment_sim_runner sim_runner_test.cpp)

@@ -21,7 +21,8 @@ grep -q "6 runs computed, 6 already stored" "$dir/whole.err" || fail "resume: $(
 
 # The summary: a header and one line per method and rate.
 [ "$(wc -l <"$dir/summary.txt")" -eq 5 ] || fail "summary: $(cat "$dir/summary.txt")"
-grep -q "^method .*success%.*steps.*locked%.*decision_us" "$dir/summary.txt" || fail "summary header"
+grep -q "^method .*success%.*steps.*locked%.*decision_us.*smoothness.*clearance" "$dir/summary.txt" ||
+  fail "summary header"
 grep -q "^median-after *25 *3 " "$dir/summary.txt" || fail "summary: $(cat "$dir/summary.txt")"
 
 # The file itself: one experiment, twelve runs, each once, with sane columns.
@@ -30,13 +31,18 @@ import sqlite3, sys
 db = sqlite3.connect(sys.argv[1])
 assert db.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
 assert db.execute("SELECT COUNT(*) FROM experiments").fetchone()[0] == 1
+assert db.execute("PRAGMA user_version").fetchone()[0] == 2
 rows = db.execute("SELECT method, rate, run, steps, locked_no_action, locked_blocked, "
-                  "decision_us_mean FROM runs").fetchall()
+                  "decision_us_mean, smoothness, clearance_min FROM runs").fetchall()
 assert len(rows) == 12, rows
 assert len({(m, r, i) for m, r, i, *_ in rows}) == 12, rows
-for m, r, i, steps, na, bl, us in rows:
+for m, r, i, steps, na, bl, us, smooth, clear in rows:
     assert m in ("no-indiff-1", "median-after") and r in (5, 25) and i in (0, 1, 2), (m, r, i)
     assert 0 < steps <= 200 and 0 <= na + bl <= steps and us > 0, (m, r, i, steps, na, bl, us)
+    # The default world has 110 obstacles; these runs (seed 7) all move more than twice and pass
+    # within 2 of an obstacle.
+    assert smooth is not None and 0 <= smooth <= 180, (m, r, i, smooth)
+    assert clear is not None and 0 <= clear <= 2, (m, r, i, clear)
 EOF
 
 # Tidy CSV: a header and one row per run.

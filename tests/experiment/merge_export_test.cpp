@@ -165,21 +165,26 @@ TEST(experiment_export, RunsCsvIsTidy) {
     r.decision_us_max = 1e6;
     r.agenda_mean = 0.1;
     r.agenda_max = 9;
+    r.smoothness = 12.5;
+    r.clearance_min = 0;  // 0 is a value, not NULL
     Trace trace{{0, 1.5, 2, 1, std::nullopt, LockCause::none, 3, 4},
                 {1, 1.5, 2, std::nullopt, std::nullopt, LockCause::no_action, 2.5, 0}};
     store.write_run(id, r, &trace);
     r.method = "b";
     r.success = false;
+    r.smoothness.reset();
+    r.clearance_min.reset();
     store.write_run(id, r);
   }
   const auto files = export_csv(file, dir.file("csv"));
   ASSERT_EQ(files.size(), 3u);
-  EXPECT_EQ(read(dir.file("csv") / "runs.csv"),
-            "experiment,experiment_seed,method,rate,run,seed,success,steps,locked_no_action,"
-            "locked_blocked,decision_us_mean,decision_us_median,decision_us_max,agenda_mean,"
-            "agenda_max\n"
-            "1,5,b,12.5,3,18446744073709551615,0,34,2,1,120.25,100,1e+06,0.1,9\n"
-            "1,5,\"odd,name\",12.5,3,18446744073709551615,1,34,2,1,120.25,100,1e+06,0.1,9\n");
+  EXPECT_EQ(
+      read(dir.file("csv") / "runs.csv"),
+      "experiment,experiment_seed,method,rate,run,seed,success,steps,locked_no_action,"
+      "locked_blocked,decision_us_mean,decision_us_median,decision_us_max,agenda_mean,"
+      "agenda_max,smoothness,clearance_min\n"
+      "1,5,b,12.5,3,18446744073709551615,0,34,2,1,120.25,100,1e+06,0.1,9,,\n"
+      "1,5,\"odd,name\",12.5,3,18446744073709551615,1,34,2,1,120.25,100,1e+06,0.1,9,12.5,0\n");
   const std::string experiments = read(dir.file("csv") / "experiments.csv");
   EXPECT_EQ(experiments.rfind("experiment,seed,version,host,date,parameters\n1,5,", 0), 0u)
       << experiments;

@@ -1,9 +1,12 @@
-// benchmarks/plot_experiment.py on a small database written here, through the real interpreter.
+// benchmarks/plot_experiment.py and plot_selectors.py on small databases written here, through
+// the real interpreter.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
+#include <sstream>
 
 #include "intervote/experiment/runner.hpp"
 #include "support.hpp"
@@ -19,9 +22,9 @@ struct Outcome {
   std::string output;  // standard output and error
 };
 
-Outcome plot(const std::string& arguments) {
+Outcome run_script(const char* script, const std::string& arguments) {
   const std::string command =
-      std::string(INTERVOTE_PYTHON) + " " + INTERVOTE_PLOT_SCRIPT + " " + arguments + " 2>&1";
+      std::string(INTERVOTE_PYTHON) + " " + script + " " + arguments + " 2>&1";
   Outcome o;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return o;
@@ -31,6 +34,10 @@ Outcome plot(const std::string& arguments) {
   const int status = pclose(pipe);
   o.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return o;
+}
+
+Outcome plot(const std::string& arguments) {
+  return run_script(INTERVOTE_PLOT_SCRIPT, arguments);
 }
 
 std::string quoted(const std::filesystem::path& p) {
@@ -100,4 +107,73 @@ TEST(experiment_plot, ClearErrors) {
   const Outcome help = plot("--help");
   EXPECT_EQ(help.status, 0);
   EXPECT_NE(help.output.find("FILE.sqlite OUTDIR"), std::string::npos) << help.output;
+}
+
+TEST(experiment_plot, SelectorTableFromHandPickedRuns) {
+  TempDir dir;
+  const auto file = dir.file("selectors.sqlite");
+  {
+    Store store(file);
+    // Two methods that differ only in their selector, as intervote experiment records them.
+    const nlohmann::json a = {{"name", "a"},
+                              {"vote", {{"rule", "inverse-borda"}}},
+                              {"select", {{"method", "median"}, {"sigma", 0.1}}}};
+    nlohmann::json b = a;
+    b["name"] = "b";
+    b["select"]["method"] = "uniform";
+    const std::int64_t id = store.open_experiment({{"methods", {b, a}}}, 4);
+    const auto run = [](const char* method, std::size_t index, bool success, std::size_t steps,
+                        std::size_t locked, double us, std::optional<double> smoothness,
+                        std::optional<double> clearance) {
+      intervote::sim::RunResult r;
+      r.method = method;
+      r.rate = 5;
+      r.run = index;
+      r.success = success;
+      r.steps = steps;
+      r.locked_blocked = locked;
+      r.decision_us_mean = us + 1;
+      r.decision_us_median = us;
+      r.smoothness = smoothness;
+      r.clearance_min = clearance;
+      return r;
+    };
+    store.write_run(id, run("a", 0, true, 30, 3, 4, 10, 0.5));
+    store.write_run(id, run("a", 1, false, 200, 100, 6, 20, 0.25));
+    store.write_run(id, run("b", 0, true, 40, 0, 2, std::nullopt, std::nullopt));
+  }
+  const auto out = dir.file("out");
+  const Outcome o = run_script(INTERVOTE_SELECTORS_SCRIPT, quoted(file) + " " + quoted(out));
+  ASSERT_EQ(o.status, 0) << o.output;
+  EXPECT_EQ(o.output.find("differ beyond"), std::string::npos) << o.output;
+  // By hand: a's success 1 of 2, Wilson's interval 0.5 ± 1.96 sqrt(0.25/2 + 1.96²/16) /
+  // (1 + 1.96²/2) = 0.5 ± 0.405; steps of the one success, 30; locked 10 % and 50 %: 30 ±
+  // t(1) · sd / sqrt(2) = 12.706 · 28.28 / 1.414 = 254.12; smoothness 15 ± 12.706 · 5;
+  // clearance 0.375 ± 12.706 · 0.125; decision 5 ± 12.706 · 1; its mean 6. b's one success:
+  // Wilson (20.7 %, 100 %); no smoothness, no clearance: a dash.
+  const std::string table = o.output;
+  EXPECT_NE(table.find("| `median` | `a` | 2 | 50.0 (9.5–90.5) | 30.0 | 30.00 ± 254.12 | "
+                       "15.00 ± 63.53 | 0.375 ± 1.588 | 5.0 ± 12.7 | 6.0 |"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("| `uniform` | `b` | 1 | 100.0 (20.7–100.0) | 40.0 | 0.00 | – | – | "
+                       "2.0 | 3.0 |"),
+            std::string::npos)
+      << table;
+  EXPECT_LT(table.find("`median`"), table.find("`uniform`"));  // DESIGN §3.7's order
+  std::ifstream md(out / "selectors.md");
+  std::stringstream written;
+  written << md.rdbuf();
+  EXPECT_NE(table.find(written.str()), std::string::npos);  // the file is what was printed
+  for (const char* ext : {".png", ".svg"}) {
+    const auto figure = out / (std::string("selectors") + ext);
+    ASSERT_TRUE(std::filesystem::exists(figure)) << figure << '\n' << o.output;
+    EXPECT_GT(std::filesystem::file_size(figure), 1000u) << figure;
+  }
+
+  const Outcome missing = run_script(INTERVOTE_SELECTORS_SCRIPT,
+                                     quoted(dir.file("missing.sqlite")) + " " + quoted(out));
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.output.find("missing.sqlite: no such file"), std::string::npos)
+      << missing.output;
 }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <optional>
 #include <sstream>
 
 #include "intervote/error.hpp"
@@ -173,7 +174,8 @@ TEST(experiment_summary, TableByMethodAndRate) {
   Store store(dir.file("a.sqlite"));
   const std::int64_t id = store.open_experiment(kParameters, 3);
   const auto result = [](std::string method, double rate, std::size_t run, bool success,
-                         std::size_t steps, std::size_t locked, double us) {
+                         std::size_t steps, std::size_t locked, double us,
+                         std::optional<double> smoothness, std::optional<double> clearance) {
     sim::RunResult r;
     r.method = std::move(method);
     r.rate = rate;
@@ -182,12 +184,14 @@ TEST(experiment_summary, TableByMethodAndRate) {
     r.steps = steps;
     r.locked_blocked = locked;
     r.decision_us_mean = us;
+    r.smoothness = smoothness;
+    r.clearance_min = clearance;
     return r;
   };
-  store.write_run(id, result("b", 5, 0, true, 30, 3, 10));
-  store.write_run(id, result("b", 5, 1, false, 200, 100, 20));
-  store.write_run(id, result("a", 5, 0, true, 40, 0, 1));
-  store.write_run(id, result("b", 10, 0, false, 200, 0, 2));
+  store.write_run(id, result("b", 5, 0, true, 30, 3, 10, 10, 0.5));
+  store.write_run(id, result("b", 5, 1, false, 200, 100, 20, std::nullopt, 0.25));
+  store.write_run(id, result("a", 5, 0, true, 40, 0, 1, 3, std::nullopt));
+  store.write_run(id, result("b", 10, 0, false, 200, 0, 2, std::nullopt, std::nullopt));
   const auto rows = summarize(store, id, {"b"});
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[0].method, "b");
@@ -197,13 +201,18 @@ TEST(experiment_summary, TableByMethodAndRate) {
   EXPECT_DOUBLE_EQ(rows[0].mean_steps, 30);  // successful runs only
   EXPECT_DOUBLE_EQ(rows[0].locked_pct, (10.0 + 50.0) / 2);
   EXPECT_DOUBLE_EQ(rows[0].decision_us, 15);
+  EXPECT_DOUBLE_EQ(rows[0].smoothness, 10);  // the runs that have one
+  EXPECT_DOUBLE_EQ(rows[0].clearance, 0.375);
   EXPECT_EQ(rows[1].method, "b");
   EXPECT_EQ(rows[1].rate, 10);
   EXPECT_TRUE(std::isnan(rows[1].mean_steps));
+  EXPECT_TRUE(std::isnan(rows[1].smoothness));
+  EXPECT_TRUE(std::isnan(rows[1].clearance));
   EXPECT_EQ(rows[2].method, "a");
-  EXPECT_EQ(format_summary(rows),
-            "method   rate  runs  success%      steps   locked%   decision_us\n"
-            "b           5     2      50.0       30.0     30.00          15.0\n"
-            "b          10     1       0.0          -      0.00           2.0\n"
-            "a           5     1     100.0       40.0      0.00           1.0\n");
+  EXPECT_EQ(
+      format_summary(rows),
+      "method   rate  runs  success%      steps   locked%   decision_us smoothness clearance\n"
+      "b           5     2      50.0       30.0     30.00          15.0       10.0     0.375\n"
+      "b          10     1       0.0          -      0.00           2.0          -         -\n"
+      "a           5     1     100.0       40.0      0.00           1.0        3.0         -\n");
 }

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "intervote/error.hpp"
+#include "intervote/experiment/merge.hpp"
 #include "intervote/experiment/store.hpp"
 #include "intervote/version.hpp"
 #include "support.hpp"
@@ -103,6 +104,30 @@ TEST(experiment_store, WritesEachRunOnce) {
   EXPECT_EQ(store.run_count(id), 1u);
 }
 
+TEST(experiment_store, KeepsNullApartFromZero) {
+  TempDir dir;
+  Store store(dir.file("a.sqlite"));
+  const std::int64_t id = store.open_experiment(kParameters, 1);
+  sim::RunResult r = fake_result({"a", 5, 0, 11}, nullptr);
+  r.smoothness.reset();
+  r.clearance_min = 0;
+  store.write_run(id, r);
+  r.run = 1;
+  r.smoothness = 0;
+  r.clearance_min.reset();
+  store.write_run(id, r);
+  const auto runs = store.runs(id);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_FALSE(runs[0].smoothness.has_value());
+  EXPECT_EQ(runs[0].clearance_min, std::optional<double>(0));
+  EXPECT_EQ(runs[1].smoothness, std::optional<double>(0));
+  EXPECT_FALSE(runs[1].clearance_min.has_value());
+  // Both are part of the result: a run that differs only there conflicts.
+  r.smoothness = 0.5;
+  EXPECT_FALSE(same_result(r, runs[1]));
+  EXPECT_THROW(store.write_run(id, r), ConflictError);
+}
+
 TEST(experiment_store, KeepsFullSeedsAndTraces) {
   TempDir dir;
   Store store(dir.file("a.sqlite"));
@@ -166,6 +191,28 @@ TEST(experiment_store, RefusesFilesThatAreNotResults) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), text.string());  // the message starts with the file
   }
+}
+
+TEST(experiment_store, RefusesTheOlderSchemaNamingBothVersions) {
+  // A file of schema version 1 (before smoothness and clearance_min): opening it to resume, to
+  // read or to merge it is an error naming both versions, and leaves it as it was.
+  TempDir dir;
+  const auto old = dir.file("v1.sqlite");
+  { Store(old).open_experiment(kParameters, 1); }
+  raw_sql(old, "PRAGMA user_version = 1");
+  const std::string expected = "intervote results of schema version 1; this build reads version " +
+                               std::to_string(kSchemaVersion);
+  EXPECT_EQ(kSchemaVersion, 2);
+  EXPECT_NE(open_error(old).find(expected), std::string::npos) << open_error(old);
+  EXPECT_NE(open_error(old, Store::Access::read_only).find(expected), std::string::npos);
+  try {
+    merge({old}, dir.file("merged.sqlite"));
+    FAIL() << "merged a file of the old schema";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), old.string());
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("merged.sqlite")));
 }
 
 TEST(experiment_store, ReadOnlyStoreCannotWrite) {

@@ -87,6 +87,11 @@ inline sim::RunResult fake_result(const Task& task, Trace* trace) {
       trace->push_back(row);
     }
   }
+  // From a stream of their own, so the draws above stay as they were, trace or not; some NULL,
+  // as in real runs.
+  std::uint64_t other = fmix(task.seed ^ 0x5eed);
+  if (r.steps % 3 != 0) r.smoothness = static_cast<double>(draw(other) % 1800) / 10.0;
+  if (r.steps % 4 != 0) r.clearance_min = static_cast<double>(draw(other) % 200) / 64.0;
   return r;
 }
 

@@ -11,4 +11,9 @@ intervote_sim_test(test_sim_episode episode_test.cpp)
 if(TARGET intervote_nlopt)
   # The exact restriction, checked against plain geometry (and classified boxes).
   intervote_sim_test(test_sim_exact exact_restriction_test.cpp)
+  # Methods with the solver's point selector (consensus), benchmarks/configs/selectors.json.
+  intervote_sim_test(test_sim_selectors selectors_test.cpp)
+  target_link_libraries(test_sim_selectors PRIVATE intervote::nlopt)
+  target_compile_definitions(test_sim_selectors PRIVATE
+    INTERVOTE_SELECTORS_CONFIG="${PROJECT_SOURCE_DIR}/benchmarks/configs/selectors.json")
 endif()

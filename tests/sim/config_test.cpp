@@ -189,7 +189,19 @@ TEST(sim_method, ErrorsNameTheKey) {
   EXPECT_EQ(methods_error(R"([{"name": "m", "select": {"budget": 0}}])"),
             "methods[0].select.budget");
   EXPECT_EQ(methods_error(R"([{"name": "m", "agenda_cap": 0}])"), "methods[0].agenda_cap");
-  EXPECT_NE(methods_error(R"([{"name": "m", "select": {"method": "closest"}}])"), "");
+  EXPECT_EQ(methods_error(R"([{"name": "m", "select": {"method": "closest"}}])"),
+            "methods[0].select.method");
+  // A solver's selector needs a reader that knows it (tests/sim/selectors_test.cpp); a bare
+  // reader names the field and the selectors it knows.
+  try {
+    read_methods(json::parse(R"([{"name": "m", "select": {"method": "consensus"}}])"));
+    FAIL() << "a bare reader accepted consensus";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "methods[0].select.method");
+    EXPECT_EQ(std::string(e.what()),
+              "methods[0].select.method: unknown point selector 'consensus' (median, uniform, "
+              "normal-current, closest-current, proposer, chebyshev)");
+  }
   // A written method may not take a built-in's name, and names are distinct.
   EXPECT_EQ(methods_error(R"([{"name": "median-after", "preset": "median-before"}])"),
             "methods[0].name");

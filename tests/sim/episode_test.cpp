@@ -1,12 +1,15 @@
-// Episodes: lock detection for each cause, reaching the target, determinism, and a default
-// episode for every built-in method.
+// Episodes: lock detection for each cause, reaching the target, the path's smoothness and
+// clearance, determinism, and a default episode for every built-in method.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "intervote/error.hpp"
 #include "intervote/sim/episode.hpp"
+#include "intervote/sim/smoothness.hpp"
 
 namespace {
 
@@ -130,13 +133,89 @@ TEST(sim_episode, StraightCorridorReachesTheTargetInFourSteps) {
   }
 }
 
+TEST(sim_smoothness, MeanHeadingChangeBetweenMovesOnTheCircle) {
+  intervote::sim::Smoothness s(intervote::sim::action_domain(SimConfig{})[1]);
+  EXPECT_FALSE(s.value().has_value());  // no move
+  s.add_move(350);
+  EXPECT_FALSE(s.value().has_value());  // one move: no change yet
+  s.add_move(10);                       // through the seam: 20, not 340
+  EXPECT_DOUBLE_EQ(*s.value(), 20);
+  s.add_move(10);  // 0
+  EXPECT_DOUBLE_EQ(*s.value(), 10);
+  s.add_move(340);  // 30 the short way round
+  EXPECT_DOUBLE_EQ(*s.value(), 50.0 / 3);
+  s.add_move(160);  // 180, the most a change can be
+  EXPECT_DOUBLE_EQ(*s.value(), 230.0 / 4);
+}
+
+TEST(sim_episode, ClearanceAndSmoothnessOfAStraightRun) {
+  // 5 × 2, perception radius 0 (no AvoidObstacle), one obstacle at (2, 1) above the corridor
+  // y = 0: median-after moves east at speed 1 along y = 0.5 (as in the corridor above), to
+  // (1.5, 0.5), (2.5, 0.5), (3.5, 0.5), (4.5, 0.5). The obstacle's square [2, 3] × [1, 2] is
+  // sqrt(0.5²+0.5²), 0.5, sqrt(0.5²+0.5²), sqrt(1.5²+0.5²) away: the least is 0.5 (under the
+  // obstacle). Three heading changes of 0 (up to the rounding of the moves' sin and cos).
+  SimConfig c = small(5, 2, {4, 0});
+  c.perception_radius = 0;
+  c.start_heading = 90;
+  const World world(5, 2, {4, 0}, {{2, 1}});
+  Episode e(c, method_by_name("median-after"), 0, 1, world);
+  std::vector<double> clearance;
+  while (!e.done())
+    clearance.push_back(e.step().clearance);
+  ASSERT_EQ(clearance.size(), 4u);
+  const double expected[] = {std::sqrt(0.5), 0.5, std::sqrt(0.5), std::sqrt(2.5)};
+  for (std::size_t k = 0; k < 4; ++k)
+    EXPECT_NEAR(clearance[k], expected[k], 1e-12) << k;
+  const RunResult r = e.result();
+  EXPECT_TRUE(r.success);
+  ASSERT_TRUE(r.clearance_min.has_value());
+  EXPECT_NEAR(*r.clearance_min, 0.5, 1e-12);
+  ASSERT_TRUE(r.smoothness.has_value());
+  EXPECT_NEAR(*r.smoothness, 0, 1e-9);
+
+  // Without obstacles there is no clearance to measure; a run of one move has no change.
+  SimConfig one = small(5, 1, {4, 0});
+  one.start = Cell{3, 0};
+  const RunResult short_run =
+      intervote::sim::run_episode(one, method_by_name("median-after"), 0, 0, 1);
+  EXPECT_EQ(short_run.steps, 1u);
+  EXPECT_FALSE(short_run.smoothness.has_value());
+  EXPECT_FALSE(short_run.clearance_min.has_value());
+}
+
+TEST(sim_episode, ALockedStepIsNoMoveButCountsForClearance) {
+  // The surrounded agent of no-indiff-1 never moves: no smoothness. From the centre of (2, 2)
+  // the nearest squares, the four orthogonal neighbours', are 0.5 away (the diagonal ones
+  // sqrt(0.5)); every step counts, locked or not.
+  SimConfig c = small(5, 5, {4, 4});
+  c.step_limit = 3;
+  Episode e(c, method_by_name("no-indiff-1"), 0, 1, surrounded());
+  e.place_agent({{2.5, 2.5}, 1, 0});
+  while (!e.done())
+    EXPECT_EQ(e.step().lock, Lock::no_action);
+  const RunResult r = e.result();
+  EXPECT_FALSE(r.smoothness.has_value());
+  EXPECT_EQ(r.clearance_min, std::optional<double>(0.5));
+}
+
 TEST(sim_episode, ObserverSeesEveryStep) {
   const SimConfig c;
   std::vector<intervote::sim::StepRecord> trace;
+  // The least distance to an obstacle's square, by plain geometry in the step's world (valid
+  // during the call only).
+  double least = std::numeric_limits<double>::infinity();
   const intervote::sim::StepObserver observe = [&](const intervote::sim::StepRecord& r) {
     trace.push_back(r);
     EXPECT_EQ(r.world->obstacles().size(), 110u);
     EXPECT_FALSE(r.world->obstacle(intervote::sim::cell_of(r.position)));
+    double here = std::numeric_limits<double>::infinity();
+    for (const Cell& o : r.world->obstacles()) {
+      const double dx = std::max({o.x - r.position.x, 0.0, r.position.x - (o.x + 1)});
+      const double dy = std::max({o.y - r.position.y, 0.0, r.position.y - (o.y + 1)});
+      here = std::min(here, std::sqrt(dx * dx + dy * dy));
+    }
+    EXPECT_NEAR(r.clearance, here, 1e-12);
+    least = std::min(least, here);
   };
   const RunResult r =
       intervote::sim::run_episode(c, method_by_name("no-indiff-2"), 25, 0, 5, &observe);
@@ -153,6 +232,22 @@ TEST(sim_episode, ObserverSeesEveryStep) {
   EXPECT_EQ(blocked, r.locked_blocked);
   EXPECT_EQ(agenda_max, r.agenda_max);
   EXPECT_EQ(trace.back().reached, r.success);
+
+  // Smoothness from the trace.
+  std::vector<double> headings;  // of the moves: not locked, speed above 0
+  for (const auto& step : trace)
+    if (step.lock == Lock::none && (*step.action)[0] > 0) headings.push_back((*step.action)[1]);
+  ASSERT_GE(headings.size(), 2u);
+  double change = 0;
+  for (std::size_t k = 1; k < headings.size(); ++k) {
+    const double d = std::fmod(std::fabs(headings[k] - headings[k - 1]), 360.0);
+    change += std::min(d, 360 - d);
+  }
+  ASSERT_TRUE(r.smoothness.has_value());
+  EXPECT_NEAR(*r.smoothness, change / static_cast<double>(headings.size() - 1), 1e-9);
+  EXPECT_GT(*r.smoothness, 0);
+  ASSERT_TRUE(r.clearance_min.has_value());
+  EXPECT_NEAR(*r.clearance_min, least, 1e-12);
 }
 
 void expect_same_run(const RunResult& a, const RunResult& b) {
@@ -166,6 +261,8 @@ void expect_same_run(const RunResult& a, const RunResult& b) {
   EXPECT_EQ(a.locked_blocked, b.locked_blocked);
   EXPECT_EQ(a.agenda_mean, b.agenda_mean);
   EXPECT_EQ(a.agenda_max, b.agenda_max);
+  EXPECT_EQ(a.smoothness, b.smoothness);
+  EXPECT_EQ(a.clearance_min, b.clearance_min);
 }
 
 TEST(sim_episode, SameSeedSameRun) {

@@ -14,7 +14,7 @@ namespace intervote::experiment {
 
 // One row per run: experiment, experiment_seed, method, rate, run, seed, success (0/1), steps,
 // locked_no_action, locked_blocked, decision_us_mean, decision_us_median, decision_us_max,
-// agenda_mean, agenda_max.
+// agenda_mean, agenda_max, smoothness, clearance_min (these two empty when NULL).
 void write_runs_csv(const Store& store, std::ostream& out);
 // One row per experiment: experiment, seed, version, host, date, parameters (JSON).
 void write_experiments_csv(const Store& store, std::ostream& out);

@@ -20,8 +20,9 @@
 
 namespace intervote::experiment {
 
-// The results schema this build writes and reads (PRAGMA user_version).
-inline constexpr int kSchemaVersion = 1;
+// The results schema this build writes and reads (PRAGMA user_version). Version 2 added the
+// runs' smoothness and clearance_min; a file of another version is refused, never converted.
+inline constexpr int kSchemaVersion = 2;
 // PRAGMA application_id of an intervote results database ("IVTE").
 inline constexpr std::int32_t kApplicationId = 0x49565445;
 

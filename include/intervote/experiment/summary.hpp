@@ -18,6 +18,9 @@ struct SummaryRow {
   double mean_steps = 0;   // mean steps to the target over the successful runs (NaN: none)
   double locked_pct = 0;   // mean over runs of 100 * locked steps / steps
   double decision_us = 0;  // mean over runs of the run's mean decision time, microseconds
+  // Means over the runs that have one (NaN: none): smoothness, degrees per move; clearance_min.
+  double smoothness = 0;
+  double clearance = 0;
 };
 
 // Rows by method — in method_order first, then the others by name — then by rate.

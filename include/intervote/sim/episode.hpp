@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "intervote/sim/config.hpp"
 #include "intervote/sim/method.hpp"
 #include "intervote/sim/run_result.hpp"
+#include "intervote/sim/smoothness.hpp"
 #include "intervote/sim/world.hpp"
 
 namespace intervote::sim {
@@ -31,6 +33,7 @@ struct StepRecord {
   double decision_us = 0;        // wall time of ActionSelector::decide
   std::size_t agenda = 0;        // agenda size of the decision
   std::size_t perceived = 0;     // obstacles perceived (AvoidObstacle behaviours)
+  double clearance = 0;          // World::clearance of the position after the step
   bool reached = false;          // the agent is on the target cell
   const World* world = nullptr;  // the world during the step (valid during the call)
 };
@@ -84,6 +87,8 @@ class Episode {
   std::size_t locked_blocked_ = 0;
   std::vector<double> decision_us_;
   std::vector<std::size_t> agenda_;
+  Smoothness smoothness_;
+  double clearance_min_ = std::numeric_limits<double>::infinity();  // none seen yet
 };
 
 // One run to the end (the runner's entry point). Fills every field of RunResult, `run` and

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "intervote/options.hpp"
+#include "intervote/scenario.hpp"
 
 namespace intervote::sim {
 
@@ -45,10 +46,14 @@ void require_available(const Method& m);
 // "alternatives", "indifference", "before", "split", "agenda_cap", "preference", "vote",
 // "select"}. The preset gives the starting point (the core's defaults without one); the other
 // keys override it. A string is a built-in name. Throws InputError naming the offending key.
-Method read_method(const nlohmann::json& j, const std::string& field = "method");
+// `reader` reads the core's option keys: a bare one knows the core's point selectors; one with a
+// solver's registered (intervote::nlopt::add_nlopt_selectors: "consensus") knows those too.
+Method read_method(const nlohmann::json& j, const std::string& field = "method",
+                   const ScenarioReader& reader = ScenarioReader{});
 // An array of methods (objects or built-in names); names must be distinct, and a written method
 // may not take a built-in's name.
-std::vector<Method> read_methods(const nlohmann::json& j, const std::string& field = "methods");
+std::vector<Method> read_methods(const nlohmann::json& j, const std::string& field = "methods",
+                                 const ScenarioReader& reader = ScenarioReader{});
 // Every field of the method, resolved, in the form read_method reads.
 nlohmann::ordered_json to_json(const Method& m);
 

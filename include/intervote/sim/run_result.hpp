@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace intervote::sim {
@@ -22,6 +23,12 @@ struct RunResult {
   double decision_us_max = 0;
   double agenda_mean = 0;  // agenda size (pieces voted on) per decision
   std::size_t agenda_max = 0;
+  // Mean absolute heading change between consecutive moves, degrees on the circle (a move: a
+  // step that was not locked, at a speed above 0); none with fewer than two moves.
+  std::optional<double> smoothness;
+  // Least distance over the run from the agent's position after a step to the nearest obstacle
+  // cell (a closed unit square) of that step's world; none when no step saw an obstacle.
+  std::optional<double> clearance_min;
 
   std::size_t locked() const { return locked_no_action + locked_blocked; }
 };

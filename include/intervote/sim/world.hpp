@@ -32,6 +32,9 @@ class World {
   // Whether c is an obstacle (false off the grid).
   bool obstacle(Cell c) const;
   const std::vector<Cell>& obstacles() const { return obstacles_; }
+  // The distance from p to the nearest obstacle cell, each the closed unit square
+  // [x, x+1] × [y, y+1] (0 on its boundary); +infinity when there is no obstacle.
+  double clearance(Vec2 p) const;
 
   // The environment's change (§4.3): exactly `count` distinct obstacles move, each to a distinct
   // cell that was free before the change and is neither `agent` nor the target. Throws
