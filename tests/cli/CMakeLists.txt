@@ -4,6 +4,9 @@ target_compile_definitions(test_cli PRIVATE
   INTERVOTE_BIN="$<TARGET_FILE:intervote>"
   INTERVOTE_EXAMPLES="${PROJECT_SOURCE_DIR}/docs/examples")
 add_dependencies(test_cli intervote)
+if(TARGET intervote_nlopt)
+  target_compile_definitions(test_cli PRIVATE INTERVOTE_TEST_NLOPT)  # consensus is offered
+endif()
 
 # find_package(intervote) from an installed tree, in a project of its own.
 add_test(NAME package_consumer

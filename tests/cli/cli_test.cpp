@@ -124,6 +124,31 @@ TEST(CliExperiment, RunResumeShardMergeExport) {
     std::remove(f.c_str());
 }
 
+// A method of the configuration chooses its point selector, a solver's too (consensus, when the
+// build has intervote::nlopt); an unknown one names the field, before any file is made.
+TEST(CliExperiment, MethodsChooseTheirPointSelector) {
+  const std::string db =
+      ::testing::TempDir() + "intervote_selectors_" + std::to_string(getpid()) + ".sqlite";
+  std::remove(db.c_str());
+  const Outcome unknown = run("experiment - --db " + db + " --runs 1", R"({"methods": [
+      {"name": "m", "preset": "median-after", "select": {"method": "closest"}}]})");
+  expect_input_error(unknown, "methods[0].select.method");
+  EXPECT_NE(unknown.err.find("unknown point selector 'closest'"), std::string::npos) << unknown.err;
+  EXPECT_FALSE(std::ifstream(db).good());
+  const Outcome consensus = run("experiment - --db " + db, R"({"methods": [
+      {"name": "c", "preset": "median-after", "select": {"method": "consensus"}}],
+      "rates": [15], "runs": 2})");
+#ifdef INTERVOTE_TEST_NLOPT
+  ASSERT_EQ(consensus.status, 0) << consensus.err;
+  EXPECT_NE(consensus.out.find("\nc "), std::string::npos) << consensus.out;
+  EXPECT_NE(consensus.err.find("2 runs computed"), std::string::npos) << consensus.err;
+#else
+  expect_input_error(consensus, "methods[0].select.method");
+#endif
+  for (const char* suffix : {"", "-wal", "-shm"})
+    std::remove((db + suffix).c_str());
+}
+
 }  // namespace
 
 TEST(CliDecide, IssueExampleToTheLetter) {
