@@ -26,7 +26,8 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_experiment import UsageError, choose_experiment, mean_ci, open_database, wilson  # noqa: E402
+from plot_experiment import (  # noqa: E402  (after the path above)
+    UsageError, choose_experiment, mean_ci, open_database, wilson)
 
 # DESIGN.md §3.7's order; other selectors follow by name.
 SELECTOR_ORDER = ["median", "uniform", "normal-current", "closest-current", "proposer",
@@ -35,7 +36,8 @@ SELECTOR_ORDER = ["median", "uniform", "normal-current", "closest-current", "pro
 
 def method_records(db, experiment):
     """name -> the method's record (to_json of sim::Method) from the experiment's parameters."""
-    text = db.execute("SELECT parameters FROM experiments WHERE id = ?", (experiment,)).fetchone()[0]
+    text = db.execute("SELECT parameters FROM experiments WHERE id = ?",
+                      (experiment,)).fetchone()[0]
     try:
         methods = json.loads(text).get("methods", [])
     except (json.JSONDecodeError, AttributeError):
@@ -117,7 +119,8 @@ def table(groups, selectors):
                 cells.append(f"{fmt(v, digits)} ({fmt(lo, digits)}–{fmt(hi, digits)})")
                 continue
             half = (hi - lo) / 2
-            cells.append(fmt(v, digits) + (f" ± {fmt(half, digits)}" if math.isfinite(half) else ""))
+            ci = f" ± {fmt(half, digits)}" if math.isfinite(half) else ""
+            cells.append(fmt(v, digits) + ci)
         cells.append(fmt(interval([r[3] for r in runs])[0], 1))
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
@@ -180,7 +183,8 @@ def main(argv):
         rate_text = ", ".join(f"{r:g}" for r in rates)
         text = (f"Experiment {experiment} of `{args.database}`: {n} runs, change rates "
                 f"{rate_text} %, all rates together. ± is the half-width of the 95% confidence "
-                f"interval (for the success rate, the interval itself).\n\n" + table(groups, selectors))
+                f"interval (for the success rate, the interval itself).\n\n"
+                + table(groups, selectors))
         os.makedirs(args.outdir, exist_ok=True)
         with open(os.path.join(args.outdir, "selectors.md"), "w", encoding="utf-8") as out:
             out.write(text)
