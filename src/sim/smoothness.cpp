@@ -6,7 +6,7 @@ namespace intervote::sim {
 
 void Smoothness::add_move(double heading) {
   if (last_) {
-    sum_ += distance(heading_, *last_, heading);
+    sum_ += intervote::distance(heading_, *last_, heading);  // geodesic on the circle
     ++changes_;
   }
   last_ = heading;
