@@ -77,8 +77,9 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
   }
 
   // 1. propose
-  Proposals proposed = propose(d, behaviors, options_.alternatives, options_.indifference, current);
   const std::size_t cap = options_.agenda_cap;
+  Proposals proposed =
+      propose(d, behaviors, options_.alternatives, options_.indifference, current, cap);
   if (proposed.candidates.size() > cap)
     throw LimitError("agenda cap of " + std::to_string(cap) + " exceeded: " +
                      std::to_string(proposed.candidates.size()) + " alternatives proposed");
@@ -179,6 +180,10 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
 
   // 4. elicit: every behaviour ranks the agenda by its measure
   const std::size_t n = out.agenda.size();
+  if (n > 0 && behaviors.size() > kMaxMeasures / n)
+    throw LimitError("measure cap of " + std::to_string(kMaxMeasures) +
+                     " exceeded: " + std::to_string(behaviors.size()) + " behaviors x " +
+                     std::to_string(n) + " agenda alternatives");
   out.measures.assign(behaviors.size(), std::vector<double>(n, 0.0));
   out.ballots.reserve(behaviors.size());
   for (std::size_t b = 0; b < behaviors.size(); ++b) {

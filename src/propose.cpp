@@ -12,10 +12,22 @@ bool interval_less(const Interval& a, const Interval& b) {
   return a.lo < b.lo || (a.lo == b.lo && a.hi < b.hi);
 }
 
+[[noreturn]] void too_many(std::size_t cap) {
+  throw LimitError("agenda cap of " + std::to_string(cap) +
+                   " exceeded: the Joker product proposes more alternatives");
+}
+
 // Appends the Cartesian product of `values` over the joker components of `a`.
 void expand_jokers(const Alternative& a, const Flags& joker,
                    const std::vector<std::vector<Interval>>& values, std::size_t behavior,
-                   std::size_t proposal, std::vector<Candidate>& out) {
+                   std::size_t proposal, std::size_t cap, std::vector<Candidate>& out) {
+  std::size_t count = 1;  // the product's size, checked before it is built
+  for (std::size_t i = 0; i < a.box.size(); ++i)
+    if (joker[i]) {
+      if (values[i].size() > (cap - out.size()) / count) too_many(cap);
+      count *= values[i].size();
+    }
+  if (count > cap - out.size()) too_many(cap);
   Box box = a.box;
   std::vector<std::size_t> at(box.size(), 0);
   for (;;) {
@@ -35,7 +47,7 @@ void expand_jokers(const Alternative& a, const Flags& joker,
 }  // namespace
 
 Proposals propose(const Domain& d, const std::vector<Behavior>& behaviors, AlternativeForm form,
-                  Indifference indifference, const std::optional<Point>& current) {
+                  Indifference indifference, const std::optional<Point>& current, std::size_t cap) {
   Proposals p;
   p.preferred.resize(behaviors.size());
   for (std::size_t b = 0; b < behaviors.size(); ++b) {
@@ -84,7 +96,8 @@ Proposals propose(const Domain& d, const std::vector<Behavior>& behaviors, Alter
   }
   for (std::size_t b = 0; b < behaviors.size(); ++b)
     for (std::size_t k = 0; k < p.preferred[b].size(); ++k)
-      expand_jokers(p.preferred[b][k], p.preferred[b][k].indifferent, values, b, k, p.candidates);
+      expand_jokers(p.preferred[b][k], p.preferred[b][k].indifferent, values, b, k, cap,
+                    p.candidates);
   return p;
 }
 

@@ -27,7 +27,15 @@ Interval bounds(const nlohmann::json& j, const std::string& field);
 // field + "." + key, and field + "[" + i + "]".
 std::string member(const std::string& field, std::string_view key);
 std::string element(const std::string& field, std::size_t i);
-// Parses text; a syntax error is an InputError on `field` with the byte position.
+// Deepest nesting of objects and arrays parse() accepts (a scenario needs about 10).
+inline constexpr std::size_t kMaxDepth = 64;
+// Most values (numbers, strings, objects, arrays, ...) parse() accepts: at most about 100 bytes
+// each once parsed, so under 1 GiB; a million box restrictions take 6 million.
+inline constexpr std::size_t kMaxValues = std::size_t{1} << 23;
+// Parses text; a syntax error is an InputError on `field` with the byte position, a key that
+// appears twice in one object an InputError naming its path (JSON leaves duplicates undefined;
+// nlohmann would keep the last silently), nesting past kMaxDepth or more than kMaxValues values
+// a LimitError naming where.
 nlohmann::json parse(std::string_view text, const std::string& field);
 
 }  // namespace intervote::json_in

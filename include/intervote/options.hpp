@@ -58,6 +58,11 @@ struct Options {
   std::size_t agenda_cap = 100000;
 };
 
+// Most measures one decision elicits (behaviours x agenda entries): ballots and measures grow
+// with the product, so past it (e.g. 10 000 behaviours over 10 000 entries) the decision throws
+// LimitError before allocating them instead of taking gigabytes.
+inline constexpr std::size_t kMaxMeasures = std::size_t{1} << 22;
+
 // The paper's six methods (Table 2, DESIGN §5): no-indiff-1, no-indiff-2, product,
 // median-before, median-after, one-of-result. Throws InputError on `field` if unknown.
 Options preset(std::string_view name, const std::string& field = "method");

@@ -29,8 +29,11 @@ struct Proposals {
 // throws InputError on "current" without one), joker (completed by the Cartesian product with
 // the distinct values the other behaviours' alternatives give that component, in ascending
 // order — the current value, or else the component's midpoint, when no other gives one).
+// More than `cap` candidates throw LimitError (the agenda cap) before they are built: a Joker
+// product grows with the product of the values.
 Proposals propose(const Domain& d, const std::vector<Behavior>& behaviors, AlternativeForm form,
-                  Indifference indifference, const std::optional<Point>& current);
+                  Indifference indifference, const std::optional<Point>& current,
+                  std::size_t cap = static_cast<std::size_t>(-1));
 
 // The median of a region's hull, repaired into the region (its nearest point) when the region
 // is not convex: the median-before transform and the median point selector.

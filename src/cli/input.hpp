@@ -1,11 +1,16 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace intervote::cli {
 
-// The text of FILE, or of standard input for "-". Files over 256 MiB are refused, so a huge
-// input fails fast instead of exhausting memory. Throws InputError naming the file.
+// Largest input file read, in MiB: a scenario with a million restrictions takes about 40.
+inline constexpr std::size_t kMaxInputMiB = 256;
+
+// The text of FILE, or of standard input for "-". Input over kMaxInputMiB is refused with a
+// LimitError naming the file (a regular file by its size, before reading), so a huge input fails
+// fast instead of exhausting memory. Other failures are InputErrors naming the file.
 std::string read_input(const std::string& path);
 
 }  // namespace intervote::cli

@@ -14,3 +14,17 @@ add_test(NAME package_consumer
                  "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
                  "-DLINK_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -P ${PROJECT_SOURCE_DIR}/tests/consumer/run_consumer.cmake)
+
+# Hostile input through the binary under address-space and CPU bounds (docs/robustness.md).
+# Determinism of decide and of the experiment's rows, through the binary too.
+intervote_test(test_cli_robustness robustness_test.cpp determinism_test.cpp)
+target_compile_definitions(test_cli_robustness PRIVATE
+  INTERVOTE_BIN="$<TARGET_FILE:intervote>"
+  INTERVOTE_EXAMPLES="${PROJECT_SOURCE_DIR}/docs/examples")
+if(TARGET intervote_cgal)
+  target_compile_definitions(test_cli_robustness PRIVATE INTERVOTE_TEST_CGAL)
+endif()
+if(TARGET intervote_nlopt)
+  target_compile_definitions(test_cli_robustness PRIVATE INTERVOTE_TEST_NLOPT)
+endif()
+add_dependencies(test_cli_robustness intervote)
