@@ -304,10 +304,10 @@ TEST(CliErrors, MalformedInputs) {
 }
 
 TEST(CliErrors, AgendaCapIsALimitNotACrash) {
-  const Outcome r = run("decide -", with(R"(, "split": "boxes", "agenda_cap": 1,
+  const Outcome r = run("decide -", R"({"domain": [{"name": "speed", "min": 0, "max": 3}],
+    "split": "boxes", "agenda_cap": 1,
     "behaviors": [{"name": "A", "propose": {"speed": [0, 3]},
-                   "restrict": [{"forbid": {"box": {"speed": [1, 2]}}}]}])"));
-  // A duplicate "behaviors" key: nlohmann keeps the last one, so this is the split case.
+                   "restrict": [{"forbid": {"box": {"speed": [1, 2]}}}]}]})");
   EXPECT_EQ(r.status, 3) << r.err;
   EXPECT_EQ(r.out, "");
   EXPECT_NE(r.err.find("agenda cap"), std::string::npos) << r.err;
