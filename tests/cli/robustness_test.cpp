@@ -328,9 +328,9 @@ TEST(RobustInput, AMillionRestrictions) {
 }
 
 TEST(RobustInput, SplittingEveryPieceStopsAtTheAgendaCap) {
-  // x in [0, 1000], y in [0, 1000], linear. 400 slabs across y (each splits every box in two
-  // along y), then slabs across x: after the m-th x-slab there are 401 (m + 1) boxes, past the
-  // default cap of 100 000 at m = 249 (100 250 boxes), restriction 400 + 248.
+  // x in [0, 1000], y in [0, 1000], linear. 400 disjoint slabs across y leave 401 boxes; each
+  // slab across x then splits every box in two: after the m-th there are 401 (m + 1) boxes,
+  // past the default cap of 100 000 at m = 249 (100 250 boxes), restriction 400 + 248.
   std::string r;
   for (int k = 0; k < 400; ++k)
     r += (k ? "," : "") + std::string(R"({"forbid": {"box": {"y": [)") + std::to_string(2 * k + 1) +
