@@ -164,8 +164,8 @@ void bm_stage(benchmark::State& state, const std::string& method, Stage stage) {
     switch (stage) {
       case Stage::propose:
         // Into reused buffers, as decide does.
-        iv::propose_into(dom, r.behaviors, o.alternatives, o.indifference, r.current, proposals,
-                         buffers);
+        iv::propose_into(dom, r.behaviors, o.alternatives, o.indifference, r.current, o.agenda_cap,
+                         proposals, buffers);
         benchmark::DoNotOptimize(proposals.candidates.data());
         break;
       case Stage::restrict:

@@ -108,9 +108,9 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
   shared_in_use = true;
   Proposals& proposed = scratch.proposed;
   // 1. propose
-  propose_into(d, behaviors, options_.alternatives, options_.indifference, current, proposed,
-               scratch.buffers);
   const std::size_t cap = options_.agenda_cap;
+  propose_into(d, behaviors, options_.alternatives, options_.indifference, current, cap, proposed,
+               scratch.buffers);
   if (proposed.candidates.size() > cap)
     throw LimitError("agenda cap of " + std::to_string(cap) + " exceeded: " +
                      std::to_string(proposed.candidates.size()) + " alternatives proposed");

@@ -310,6 +310,10 @@ void elicit(const Domain& d, const PreferenceOptions& pref, const Proposals& pro
             std::vector<Ballot>& ballots) {
   const std::size_t n = agenda.size();
   const std::size_t behaviors = proposed.preferred.size();
+  if (n > 0 && behaviors > kMaxMeasures / n)  // before the measures and ballots are made
+    throw LimitError("measure cap of " + std::to_string(kMaxMeasures) +
+                     " exceeded: " + std::to_string(behaviors) + " behaviors x " +
+                     std::to_string(n) + " agenda alternatives");
   measures.clear();
   measures.reserve(behaviors);
   for (std::size_t b = 0; b < behaviors; ++b)

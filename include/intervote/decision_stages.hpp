@@ -49,6 +49,7 @@ std::vector<AgendaItem> summarise(const std::shared_ptr<const Domain>& domain, c
                                   const std::vector<Behavior>& behaviors);
 
 // 4. elicit: every behaviour measures every agenda entry and ranks the agenda by its measure.
+// Throws LimitError past kMaxMeasures (behaviours × entries), before allocating them.
 void elicit(const Domain& d, const PreferenceOptions& pref, const Proposals& proposed,
             const std::vector<AgendaItem>& agenda, std::vector<std::vector<double>>& measures,
             std::vector<Ballot>& ballots);

@@ -23,3 +23,17 @@ endif()
 if(TARGET intervote_nlopt)
   target_compile_definitions(test_cli PRIVATE INTERVOTE_TEST_HAVE_NLOPT)
 endif()
+
+# Hostile input through the binary under address-space and CPU bounds (docs/robustness.md).
+# Determinism of decide and of the experiment's rows, through the binary too.
+intervote_test(test_cli_robustness robustness_test.cpp determinism_test.cpp)
+target_compile_definitions(test_cli_robustness PRIVATE
+  INTERVOTE_BIN="$<TARGET_FILE:intervote>"
+  INTERVOTE_EXAMPLES="${PROJECT_SOURCE_DIR}/docs/examples")
+if(TARGET intervote_cgal)
+  target_compile_definitions(test_cli_robustness PRIVATE INTERVOTE_TEST_CGAL)
+endif()
+if(TARGET intervote_nlopt)
+  target_compile_definitions(test_cli_robustness PRIVATE INTERVOTE_TEST_NLOPT)
+endif()
+add_dependencies(test_cli_robustness intervote)

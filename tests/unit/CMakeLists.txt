@@ -20,3 +20,4 @@ intervote_test(test_baselines baselines_test.cpp)
 intervote_test(test_allocation allocation_test.cpp)
 target_compile_definitions(test_allocation PRIVATE
   INTERVOTE_WORKLOAD_FILE="${PROJECT_SOURCE_DIR}/benchmarks/data/paper-workload.json")
+intervote_test(test_hostile_input hostile_input_test.cpp)
