@@ -13,6 +13,18 @@ option(INTERVOTE_BUILD_CLI "Build the intervote program" ON)
 option(INTERVOTE_WERROR "Treat warnings as errors" OFF)
 option(INTERVOTE_WITH_CGAL "Build intervote::cgal (exact polygon restrictions, needs CGAL)" ON)
 option(INTERVOTE_WITH_NLOPT "Build intervote::nlopt (nonlinear restrictions, needs NLopt and muparser)" ON)
+option(INTERVOTE_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+
+if(INTERVOTE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "INTERVOTE_BUILD_FUZZERS needs clang (libFuzzer), but the C++ compiler is "
+                        "${CMAKE_CXX_COMPILER_ID} (${CMAKE_CXX_COMPILER}); use the asan preset or "
+                        "-DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Coverage for libFuzzer in every target, so the libraries' branches guide it; only the fuzz
+  # executables link libFuzzer itself (-fsanitize=fuzzer), the rest keep their own main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 include(GNUInstallDirs)
 
@@ -40,6 +52,10 @@ endif()
 if(INTERVOTE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(INTERVOTE_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 if(INTERVOTE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

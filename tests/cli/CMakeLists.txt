@@ -11,6 +11,7 @@ add_test(NAME package_consumer
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/tests/consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
                  -DGENERATOR=${CMAKE_GENERATOR}
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
                  "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
                  "-DLINK_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -P ${PROJECT_SOURCE_DIR}/tests/consumer/run_consumer.cmake)
