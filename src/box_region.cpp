@@ -1,12 +1,50 @@
 #include "intervote/box_region.hpp"
 
 #include <algorithm>
+#include <vector>
 
 #include "intervote/connected.hpp"
 #include "intervote/random.hpp"
 #include "intervote/restriction.hpp"
 
 namespace intervote {
+
+namespace {
+
+// Whether s, a box of a ∩ k, lost a dimension of a at one of a's faces: the box across that face
+// (a's neighbour in the region) may give the same face, or hold it already.
+bool face_slice(const Domain& d, const Box& a, const Box& s) {
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (a[i].degenerate() || !s[i].degenerate()) continue;
+    const double v = wrap(d[i], s[i].lo);
+    if (v == wrap(d[i], a[i].lo) || v == wrap(d[i], a[i].hi)) return true;
+  }
+  return false;
+}
+
+// Keeps the boxes' relative interiors disjoint: each face slice loses what the other boxes, and
+// the face slices kept before it, already hold (the set is unchanged).
+BoxList without_repeated_faces(const Domain& d, const BoxList& boxes,
+                               const std::vector<bool>& face) {
+  BoxList kept;
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    if (!face[i]) kept.push_back(boxes[i]);
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    if (!face[i]) continue;
+    BoxList rest{boxes[i]};
+    const std::size_t n = kept.size();
+    for (std::size_t j = 0; j < n && !rest.empty(); ++j) {
+      BoxList next;
+      for (const Box& p : rest)
+        subtract(d, p, kept[j], next);
+      rest = std::move(next);
+    }
+    kept.insert(kept.end(), rest.begin(), rest.end());
+  }
+  return kept;
+}
+
+}  // namespace
 
 BoxRegion::BoxRegion(std::shared_ptr<const Domain> domain, BoxList boxes)
     : Region(std::move(domain)), boxes_(std::move(boxes)) {
@@ -80,8 +118,17 @@ RegionPtr BoxRegion::keep(const Box& k) const {
   if (all_inside)
     if (RegionPtr self = shared_self()) return self;
   BoxList out;
-  for (const Box& b : boxes_)
+  std::vector<bool> face;
+  bool any_face = false;
+  for (const Box& b : boxes_) {
+    const std::size_t first = out.size();
     intersect(domain(), b, k, out);
+    for (std::size_t i = first; i < out.size(); ++i) {
+      face.push_back(face_slice(domain(), b, out[i]));
+      any_face = any_face || face.back();
+    }
+  }
+  if (any_face && out.size() > 1) out = without_repeated_faces(domain(), out, face);
   return std::make_shared<BoxRegion>(domain_ptr(), std::move(out));
 }
 

@@ -13,6 +13,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <optional>
 #include <string>
@@ -74,7 +76,15 @@ bool interiors_meet(const Component& c, const Interval& a, const Interval& b) {
   return false;
 }
 
+// Whether a piece's interval p meets the interior of a forbidden interval r (a degenerate r has
+// none; a sliver p meets it when strictly inside).
+bool meets_interior(const Component& c, const Interval& p, const Interval& r) {
+  if (r.degenerate()) return false;
+  return p.degenerate() ? meets_open(c, r, p.lo) : interiors_meet(c, p, r);
+}
+
 bool arc_inside(const Component& c, const Interval& inner, const Interval& outer) {
+  if (c.circular && outer == whole(c)) return true;
   const Span s = unwrap(c, inner), t = unwrap(c, outer);
   for (double k : shifts(c))
     if (t.lo <= s.lo + k && s.hi + k <= t.hi) return true;
@@ -146,6 +156,30 @@ bool expected(const Case& k, const Point& x) {
   return true;
 }
 
+// With INTERVOTE_FUZZ_VERBOSE set: the decoded case and its pieces, to read a finding.
+void describe(const Case& k, const BoxList& pieces) {
+  if (std::getenv("INTERVOTE_FUZZ_VERBOSE") == nullptr) return;
+  const Domain& d = *k.domain;
+  auto box = [&](const Box& b) {
+    for (std::size_t i = 0; i < d.size(); ++i)
+      std::fprintf(stderr, " [%g, %g]", b[i].lo, b[i].hi);
+    std::fprintf(stderr, "\n");
+  };
+  for (std::size_t i = 0; i < d.size(); ++i)
+    std::fprintf(stderr, "%s [%g, %g]%s\n", d[i].name.c_str(), d[i].min, d[i].max,
+                 d[i].circular ? " circular" : "");
+  std::fprintf(stderr, "proposal");
+  box(k.proposal);
+  for (const auto& r : k.restrictions) {
+    std::fprintf(stderr, "%s", r->mode() == BoxRestriction::Mode::keep ? "keep" : "forbid");
+    box(r->box());
+  }
+  for (const Box& p : pieces) {
+    std::fprintf(stderr, "piece");
+    box(p);
+  }
+}
+
 void check(const Case& k) {
   const Domain& d = *k.domain;
   RegionPtr region = std::make_shared<BoxRegion>(k.domain, k.proposal);
@@ -154,6 +188,7 @@ void check(const Case& k) {
   const auto* boxes = dynamic_cast<const BoxRegion*>(region.get());
   FUZZ_CHECK(boxes != nullptr);
   const BoxList& pieces = boxes->boxes();
+  describe(k, pieces);
 
   for (const Box& p : pieces) {
     FUZZ_CHECK(valid_box(d, p, /*within_domain=*/true));
@@ -165,7 +200,7 @@ void check(const Case& k) {
       bool meets = true;
       for (std::size_t i = 0; i < d.size() && meets; ++i)
         meets = k.proposal[i].degenerate() ? meets_closed(d[i], r->box()[i], p[i].lo)
-                                           : interiors_meet(d[i], p[i], r->box()[i]);
+                                           : meets_interior(d[i], p[i], r->box()[i]);
       FUZZ_CHECK(!meets);
     }
   }
@@ -188,7 +223,7 @@ void check(const Case& k) {
         x[i] = a.lo;
         continue;
       }
-      const double v = a.lo + (2.0 * static_cast<double>(rng() % eighths) + 1) / 8;
+      const double v = a.lo + (2.0 * static_cast<double>(rng.index(eighths)) + 1) / 8;
       x[i] = wrap(d[i], v);
     }
     bool in_pieces = false;

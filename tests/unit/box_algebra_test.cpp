@@ -378,6 +378,22 @@ TEST(Keep, ReachingPastTheDomain) {
   EXPECT_EQ(out, (Boxes{{{2, 5}, {0, 10}}}));
 }
 
+// Found by fuzz_box_algebra: two boxes sharing the face x = 4, sliced there by a kept segment,
+// both gave that face ({4} x [0, 5] twice, overlapping).
+TEST(Keep, SliceAtASharedFaceIsGivenOnce) {
+  BoxRegion r(kSquare, Boxes{{{0, 4}, {0, 5}}, {{4, 10}, {0, 5}}});
+  RegionPtr out = r.keep({{4, 4}, {0, 10}});
+  EXPECT_EQ(boxes_of(out), (Boxes{{{4, 4}, {0, 5}}}));
+  // Offset faces: the second box adds only what the first does not hold.
+  BoxRegion offset(kSquare, Boxes{{{0, 4}, {0, 5}}, {{4, 10}, {2, 8}}});
+  EXPECT_EQ(boxes_of(offset.keep({{4, 4}, {0, 10}})), (Boxes{{{4, 4}, {0, 5}}, {{4, 4}, {5, 8}}}));
+  // A kept box touching the first box only at its face: the face is inside the second box.
+  EXPECT_EQ(boxes_of(r.keep({{4, 6}, {0, 10}})), (Boxes{{{4, 6}, {0, 5}}}));
+  // On a circle: the face at the seam (360 and 0 are one point).
+  BoxRegion seam(kMotion, Boxes{{{0, 3}, {300, 360}}, {{0, 3}, {0, 20}}});
+  EXPECT_EQ(boxes_of(seam.keep({{0, 3}, {0, 0}})), (Boxes{{{0, 3}, {0, 0}}}));
+}
+
 TEST(Pieces, BoxesMeetingAtTheSeamAreOnePiece) {
   BoxRegion r(kCircle, Boxes{{{350, 360}}, {{0, 10}}});
   ASSERT_EQ(r.pieces().size(), 1u);
