@@ -3,10 +3,12 @@
 // Input: the formula's text, over a fixed domain x in [-4, 4], y in [0, 10] and a circular h in
 // [0, 360). A formula that does not compile must be refused with InputError (anything else is a
 // finding). One that compiles is evaluated over a few boxes (the whole domain, small boxes, single
-// points, an arc through the seam) and at sampled points of each: the box's enclosure must hold
-// the point's double value; a NaN (undefined) point needs an enclosure marked maybe undefined, as
-// does a finite value outside it (a point that went through an infinite intermediate value is
-// undefined, see enclosure.hpp). For a predicate, value() (1 or 0) must agree with the sign of
+// points, an arc through the seam) and at sampled points of each, with the point's own certified
+// enclosure (the box of that one point) as the reference: where the point is defined, the box's
+// enclosure meets it (both hold the exact value there) and the double value lies in it up to the
+// rounding it accounts for (point evaluation is the double rounding of the formula, so it may
+// leave the box's enclosure by an ulp: expression.hpp); a NaN or undefined point needs the box's
+// enclosure marked maybe undefined. For a predicate, value() (1 or 0) agrees with the sign of
 // evaluate() (g <= 0 form) wherever g is finite and not 0.
 
 #include <algorithm>
@@ -14,6 +16,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -51,7 +55,7 @@ Box random_box(const Domain& d, Rng& rng) {
     const double w = fraction * c.width();
     if (c.circular) {
       const double lo = c.min + rng.uniform() * c.width();
-      b.push_back(make_interval(c, lo, w == c.width() ? lo + w : wrap(c, lo + w), true, "box"));
+      b.push_back(w == c.width() ? whole(c) : make_interval(c, lo, wrap(c, lo + w), true, "box"));
     } else {
       const double lo = c.min + rng.uniform() * (c.width() - w);
       b.push_back({lo, std::min(lo + w, c.max)});
@@ -70,12 +74,36 @@ Point random_point(const Domain& d, const Box& b, Rng& rng) {
   return x;
 }
 
-void check_point(const nlopt::Expression& e, const nlopt::Enclosure& box_value, const Point& x) {
+// Units in the last place of the larger bound.
+double ulp(const nlopt::Enclosure& v) {
+  const double m = std::max(std::fabs(v.lower()), std::fabs(v.upper()));
+  return std::nextafter(m, HUGE_VAL) - m;
+}
+
+void check_point(const Domain& d, const nlopt::Expression& e, const nlopt::Enclosure& box_value,
+                 const Point& x) {
   const double g = e.evaluate(x);
-  if (std::isnan(g)) {
-    FUZZ_CHECK(box_value.maybe_undefined());
-  } else if (!box_value.contains(g)) {
-    FUZZ_CHECK(box_value.maybe_undefined());
+  // The certified enclosure at x itself: it and the box's both hold the exact value at x.
+  Box at;
+  for (std::size_t i = 0; i < d.size(); ++i)
+    at.push_back({x[i], x[i]});
+  const nlopt::Enclosure exact = e.enclose(at);
+  if (std::getenv("INTERVOTE_FUZZ_VERBOSE") != nullptr)  // to read a finding
+    std::fprintf(
+        stderr, "%s at (%.17g, %.17g, %.17g): %.17g in [%.17g, %.17g] (box [%.17g, %.17g]%s)\n",
+        e.text().c_str(), x[0], x[1], x[2], g, exact.lower(), exact.upper(), box_value.lower(),
+        box_value.upper(), box_value.maybe_undefined() ? " maybe undefined" : "");
+  if (std::isnan(g) || exact.empty()) FUZZ_CHECK(box_value.maybe_undefined());
+  if (exact.empty() || exact.maybe_undefined()) return;
+  // x is defined: the box's enclosure meets the point's (both hold its exact value) ...
+  FUZZ_CHECK(!box_value.empty());
+  FUZZ_CHECK(box_value.lower() <= exact.upper() && exact.lower() <= box_value.upper());
+  // ... and the double value is the exact one up to rounding, which the point's enclosure
+  // bounds (its width is the rounding it accumulated; libm functions add a few ulps).
+  if (std::isfinite(g) && !exact.contains(g)) {
+    FUZZ_CHECK(std::isfinite(exact.lower()) && std::isfinite(exact.upper()));
+    const double slack = 2 * (exact.upper() - exact.lower()) + 16 * ulp(exact);
+    FUZZ_CHECK(exact.lower() - slack <= g && g <= exact.upper() + slack);
   }
   if (e.is_predicate() && std::isfinite(g) && g != 0) {
     const double v = e.value(x);
@@ -93,15 +121,15 @@ void check(const nlopt::Expression& e, std::uint64_t seed) {
     FUZZ_CHECK(valid_box(d, b, /*within_domain=*/true));
     const nlopt::Enclosure v = e.enclose(b);
     for (int s = 0; s < 24; ++s)
-      check_point(e, v, random_point(d, b, rng));
+      check_point(d, e, v, random_point(d, b, rng));
     Point lo(d.size()), hi(d.size());
     for (std::size_t i = 0; i < d.size(); ++i) {
       lo[i] = b[i].lo;
       hi[i] = d[i].circular ? wrap(d[i], b[i].hi) : b[i].hi;
     }
-    check_point(e, v, lo);
-    check_point(e, v, hi);
-    check_point(e, v, midpoint(d, b));
+    check_point(d, e, v, lo);
+    check_point(d, e, v, hi);
+    check_point(d, e, v, midpoint(d, b));
   }
 }
 
