@@ -157,6 +157,22 @@ TEST(PolygonCases, PolygonAcrossTheHeadingSeam) {
   EXPECT_EQ(piece_hulls(rest), (std::vector<Box>{{{0, 3}, {330, 30}}}));
 }
 
+// A polygon over several periods of two circular components: its copies overlap on the band
+// (fuzz_polygon found such a polygon slow when the copies were joined one by one).
+TEST(PolygonCases, StripOverThreePeriodsOfATorus) {
+  const auto torus =
+      std::make_shared<const Domain>(std::vector<Component>{{"u", 0, 1, true}, {"v", 0, 1, true}});
+  // x <= y <= x + 0.5 for x in [0, 3]: on the torus, (v - u) mod 1 in [0, 0.5], half of it.
+  const auto r = poly(torus, {"u", "v"}, {{0, 0}, {3, 3}, {3, 3.5}, {0, 0.5}}, Mode::keep);
+  const RegionPtr out = r->apply(box_region(torus, {{0, 1}, {0, 1}}));
+  EXPECT_DOUBLE_EQ(out->measure(), 0.5);
+  EXPECT_TRUE(r->admits({0.25, 0.5}));   // v - u = 0.25
+  EXPECT_FALSE(r->admits({0.5, 0.25}));  // -0.25
+  EXPECT_TRUE(r->admits({0.9, 0.2}));    // -0.7, that is 0.3
+  EXPECT_TRUE(out->contains({0.9, 0.2}));
+  EXPECT_FALSE(out->contains({0.5, 0.25}));
+}
+
 TEST(PolygonCases, SeamMergeOfPieces) {
   // An arc through the seam split by a forbidden strip: [300, 20] stays one piece.
   const auto strip =

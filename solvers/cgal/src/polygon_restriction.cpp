@@ -86,7 +86,9 @@ std::unique_ptr<Polygon_set_2> on_band(const Plane& plane, std::unique_ptr<Polyg
       cy.circular ? Interval{cy.min, cy.max} : Interval{b.ylo - pad_y, b.yhi + pad_y}};
   const Polygon_2 band_polygon = Plane::polygon(band);
   const FT px = FT(cx.max) - FT(cx.min), py = FT(cy.max) - FT(cy.min);
-  auto out = std::make_unique<Polygon_set_2>();
+  // One union of every copy, then one cut to the band: far cheaper than joining the copies one
+  // by one (a polygon spanning many periods of two circular components has hundreds of copies).
+  std::vector<Polygon_with_holes_2> moved;
   for (long i = x0; i <= x1; ++i)
     for (long j = y0; j <= y1; ++j) {
       const double dx = cx.circular ? static_cast<double>(i) * cx.width() : 0.0;
@@ -94,14 +96,12 @@ std::unique_ptr<Polygon_set_2> on_band(const Plane& plane, std::unique_ptr<Polyg
       if (!b.shifted(dx, dy).meets(Bounds{band.x.lo, band.x.hi, band.y.lo, band.y.hi})) continue;
       const Plane::Shift t{cx.circular ? FT(i) * px : FT(0), cy.circular ? FT(j) * py : FT(0), dx,
                            dy};
-      Polygon_set_2 copy;
-      std::vector<Polygon_with_holes_2> moved;
       for (const Polygon_with_holes_2& p : polys)
         moved.push_back(detail::shifted(p, t));
-      copy.insert(moved.begin(), moved.end());
-      copy.intersection(band_polygon);
-      out->join(copy);
     }
+  auto out = std::make_unique<Polygon_set_2>();
+  out->join(moved.begin(), moved.end());
+  out->intersection(band_polygon);
   return out;
 }
 
