@@ -6,10 +6,11 @@
 // self-intersections are common) or, now and then, any 8 bytes as a double (NaN, infinities,
 // huge and tiny values). A polygon that is refused must be refused with InputError; anything
 // else is a finding. For one that is accepted: at points drawn in the box (off its bounds, so
-// almost never on an edge), the region holds x exactly when every restriction's own admits()
-// does; each such point lies in exactly one of the region's pieces and in its hull; points the
-// region samples lie in it.
+// almost never on an edge; on a box with a single value, a point no restriction classifies as
+// boundary), the region holds x exactly when every restriction's own admits() does; each such point
+// lies in exactly one of the region's pieces and in its hull; points the region samples lie in it.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -27,6 +28,7 @@
 #include "intervote/cgal/polygon_restriction.hpp"
 #include "intervote/error.hpp"
 #include "intervote/random.hpp"
+#include "intervote/restriction.hpp"
 
 namespace {
 
@@ -37,6 +39,7 @@ using fuzz::Bytes;
 struct Case {
   std::shared_ptr<const Domain> domain;
   Box box;
+  bool box_has_a_point = false;  // degenerate on some component
   std::vector<std::shared_ptr<const PolygonRestriction>> restrictions;
 };
 
@@ -83,6 +86,7 @@ Case decode(Bytes& in) {
     if (c.circular && a == c.max) a = c.min;
     if (in.below(8) == 0) b = a;
     k.box.push_back(make_interval(c, a, b, /*within_domain=*/true, "box"));
+    k.box_has_a_point = k.box_has_a_point || k.box.back().degenerate();
   }
   const std::array<std::size_t, 2> over =
       in.flag() ? std::array<std::size_t, 2>{0, 1} : std::array<std::size_t, 2>{1, 0};
@@ -112,6 +116,24 @@ std::optional<Point> draw(const Domain& d, const Box& b, Rng& rng) {
   return x;
 }
 
+// Whether every restriction certifies a small box around x as inside or outside its feasible
+// set: x is on no polygon's edge, where a box with a single value can meet a forbidden polygon
+// only at its boundary (removed from the region, yet admitted: not in the polygon's interior).
+bool off_every_edge(const Case& k, const Point& x) {
+  const Domain& d = *k.domain;
+  Box around;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const Component& c = d[i];
+    const double eps = c.width() * 1e-6;
+    around.push_back(c.circular
+                         ? make_interval(c, x[i] - eps, x[i] + eps, false, "around")
+                         : Interval{std::max(c.min, x[i] - eps), std::min(c.max, x[i] + eps)});
+  }
+  for (const auto& r : k.restrictions)
+    if (r->classify(around) == Verdict::boundary) return false;
+  return true;
+}
+
 void check(const Case& k) {
   const Domain& d = *k.domain;
   RegionPtr region = std::make_shared<BoxRegion>(k.domain, k.box);
@@ -129,6 +151,7 @@ void check(const Case& k) {
     for (const auto& r : k.restrictions)
       admitted = admitted && r->admits(*x);
     const bool in = region->contains(*x);
+    if (k.box_has_a_point && !off_every_edge(k, *x)) continue;
     FUZZ_CHECK(in == admitted);
     std::size_t holders = 0;
     for (const auto& p : pieces)
