@@ -135,17 +135,6 @@ double normalized_distance(const Domain& d, const Box& b, const Point& x) {
   return std::sqrt(s);
 }
 
-bool keep_boxes(const Domain& d, std::span<const Box> boxes, const Box& k, BoxList& out) {
-  bool all_inside = true;
-  for (const Box& b : boxes)
-    all_inside = all_inside && inside(d, b, k);
-  if (all_inside) return false;
-  out.clear();
-  for (const Box& b : boxes)
-    intersect(d, b, k, out);
-  return true;
-}
-
 namespace {
 
 // Peels `a` (already narrowed to r's slab on components < i) along component i.
@@ -265,6 +254,64 @@ bool canonical_less(const Box& a, const Box& b) {
   for (std::size_t i = 0; i < a.size(); ++i)
     if (a[i].hi != b[i].hi) return a[i].hi < b[i].hi;
   return false;
+}
+
+namespace {
+
+// Whether s, a box of a ∩ k, lost a dimension of a at one of a's faces: the box across that face
+// (a's neighbour in the region) may give the same face, or hold it already.
+bool face_slice(const Domain& d, const Box& a, const Box& s) {
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (a[i].degenerate() || !s[i].degenerate()) continue;
+    const double v = wrap(d[i], s[i].lo);
+    if (v == wrap(d[i], a[i].lo) || v == wrap(d[i], a[i].hi)) return true;
+  }
+  return false;
+}
+
+// Keeps the boxes' relative interiors disjoint: each face slice loses what the other boxes, and
+// the face slices kept before it, already hold (the set is unchanged).
+BoxList without_repeated_faces(const Domain& d, const BoxList& boxes, std::span<const bool> face) {
+  BoxList kept;
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    if (!face[i]) kept.push_back(boxes[i]);
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    if (!face[i]) continue;
+    BoxList rest{boxes[i]};
+    const std::size_t n = kept.size();
+    for (std::size_t j = 0; j < n && !rest.empty(); ++j) {
+      BoxList next;
+      for (const Box& p : rest)
+        subtract(d, p, kept[j], next);
+      rest = std::move(next);
+    }
+    kept.insert(kept.end(), rest.begin(), rest.end());
+  }
+  return kept;
+}
+
+}  // namespace
+
+bool keep_boxes(const Domain& d, std::span<const Box> boxes, const Box& k, BoxList& out) {
+  bool all_inside = true;
+  for (const Box& b : boxes)
+    all_inside = all_inside && inside(d, b, k);
+  if (all_inside) return false;
+  out.clear();
+  // Slices at a face two boxes share would both be given: mark them (found by fuzzing).
+  boost::container::small_vector<bool, 32> face;
+  bool any_face = false;
+  for (const Box& b : boxes) {
+    const std::size_t first = out.size();
+    intersect(d, b, k, out);
+    for (std::size_t i = first; i < out.size(); ++i) {
+      face.push_back(face_slice(d, b, out[i]));
+      any_face = any_face || face.back();
+    }
+  }
+  if (any_face && out.size() > 1)
+    out = without_repeated_faces(d, out, std::span<const bool>(face.data(), face.size()));
+  return true;
 }
 
 }  // namespace intervote
