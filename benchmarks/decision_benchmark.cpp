@@ -17,6 +17,7 @@
 #include "intervote/measure.hpp"
 #include "intervote/options.hpp"
 #include "intervote/propose.hpp"
+#include "measure_matrix.hpp"
 #include "paper_situation.hpp"
 
 namespace {
@@ -52,45 +53,12 @@ void bm_decide(benchmark::State& state, const std::string& method, iv::SplitPoli
 // ---- The bare measure matrix of the same decisions: preference_measure for every behaviour ×
 // every agenda hull, the work no method can skip.
 void bm_measure_matrix(benchmark::State& state, const std::string& method, iv::SplitPolicy split) {
-  const iv::Options o = method_options(method, split);
-  const iv::Domain& dom = *paper_domain();
-  const iv::ActionSelector selector(paper_domain(), o);
-  const std::vector<Situation>& sits = situations(method == "no-indiff-2");
-
-  struct Work {
-    std::vector<std::vector<iv::Alternative>> preferred;
-    std::vector<iv::Box> hulls;
-  };
-  std::vector<Work> work;
-  std::size_t most = 0;
-  double entries = 0.0;
-  for (const Situation& s : sits) {
-    Work w;
-    w.preferred =
-        iv::propose(dom, s.behaviors, o.alternatives, o.indifference, s.current).preferred;
-    for (const iv::AgendaItem& item : selector.decide(s.behaviors, s.current).agenda)
-      w.hulls.push_back(item.hull);
-    const std::size_t n = w.preferred.size() * w.hulls.size();
-    most = std::max(most, n);
-    entries += static_cast<double>(n);
-    work.push_back(std::move(w));
-  }
-  state.counters["measures"] = entries / static_cast<double>(sits.size());
-  std::vector<double> out(most);
-
-  std::size_t i = 0;
-  const AllocationCount allocations;
-  for (auto _ : state) {
-    const Work& w = work[i];
-    std::size_t k = 0;
-    for (const std::vector<iv::Alternative>& proposals : w.preferred)
-      for (const iv::Box& hull : w.hulls)
-        out[k++] = iv::preference_measure(dom, o.preference, proposals, hull);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-    i = i + 1 == work.size() ? 0 : i + 1;
-  }
-  allocations.report(state);
+  const iv::ActionSelector selector(paper_domain(), method_options(method, split));
+  std::vector<iv::bench::MatrixInput> work;
+  for (const Situation& s : situations(method == "no-indiff-2"))
+    work.push_back(
+        iv::bench::matrix_input(selector, s.behaviors, s.current, selector.options().vote.seed));
+  iv::bench::time_measure_matrix(state, selector, work);
 }
 
 [[maybe_unused]] const bool kRegistered = [] {

@@ -22,6 +22,7 @@
 #include "intervote/propose.hpp"
 #include "intervote/random.hpp"
 #include "intervote/voting_rule.hpp"
+#include "measure_matrix.hpp"
 #include "workload.hpp"
 
 namespace {
@@ -76,42 +77,11 @@ void bm_decide(benchmark::State& state, const std::string& method) {
 // preference_measure for every behaviour × every agenda hull of the same decisions (the hulls
 // and the behaviours' preferred proposals prepared outside the loop): the work no method skips.
 void bm_measure_matrix(benchmark::State& state, const std::string& method) {
-  const iv::Options o = iv::preset(method);
-  const iv::Domain& dom = *g_workload->domain;
-  const iv::ActionSelector selector(g_workload->domain, o);
-  struct Work {
-    std::vector<std::vector<iv::Alternative>> preferred;
-    std::vector<iv::Box> hulls;
-  };
-  std::vector<Work> work;
-  std::size_t most = 0;
-  double entries = 0;
-  for (const RecordedDecision& r : decisions(method)) {
-    Work w;
-    w.preferred =
-        iv::propose(dom, r.behaviors, o.alternatives, o.indifference, r.current).preferred;
-    for (const iv::AgendaItem& item : selector.decide(r.behaviors, r.current, r.seed).agenda)
-      w.hulls.push_back(item.hull);
-    const std::size_t n = w.preferred.size() * w.hulls.size();
-    most = std::max(most, n);
-    entries += static_cast<double>(n);
-    work.push_back(std::move(w));
-  }
-  state.counters["measures"] = entries / static_cast<double>(work.size());
-  std::vector<double> out(most);
-  std::size_t i = 0;
-  const AllocationCount allocations;
-  for (auto _ : state) {
-    const Work& w = work[i];
-    std::size_t k = 0;
-    for (const std::vector<iv::Alternative>& proposals : w.preferred)
-      for (const iv::Box& hull : w.hulls)
-        out[k++] = iv::preference_measure(dom, o.preference, proposals, hull);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-    i = i + 1 == work.size() ? 0 : i + 1;
-  }
-  allocations.report(state);
+  const iv::ActionSelector selector(g_workload->domain, iv::preset(method));
+  std::vector<iv::bench::MatrixInput> work;
+  for (const RecordedDecision& r : decisions(method))
+    work.push_back(iv::bench::matrix_input(selector, r.behaviors, r.current, r.seed));
+  iv::bench::time_measure_matrix(state, selector, work);
 }
 
 // ---- The stages of decide (decision_stages.hpp) one at a time: each timed on the results of
