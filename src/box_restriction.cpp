@@ -19,7 +19,8 @@ std::shared_ptr<BoxRestriction> BoxRestriction::from_bounds(
   Box box = whole(*domain);
   std::vector<bool> named(domain->size(), false);
   for (const auto& [name, v] : bounds) {
-    const std::string f = field + "." + name;
+    std::string f = field + '.';
+    f += name;
     const std::size_t i = domain->index(name, f);
     if (named[i]) throw InputError(f, "component named twice");
     named[i] = true;

@@ -122,6 +122,7 @@ CloneVote vote_with_clones(const VotingRule& rule, Clones clones,
     }
     rb.push_back(std::move(r));
     std::vector<double> m;
+    m.reserve(members.size());
     for (std::size_t i : members)
       m.push_back(measures[b][i]);
     rm.push_back(std::move(m));

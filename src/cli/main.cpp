@@ -11,25 +11,26 @@
 
 int main(int argc, char** argv) {
   using namespace intervote;
-  CLI::App app{"intervote: action selection by voting over continuous alternatives"};
-  app.set_version_flag("--version", std::string("intervote ") + kVersion);
-  app.require_subcommand(1);
-  std::vector<cli::Command> commands{cli::add_decide(app),     cli::add_vote(app),
-                                     cli::add_experiment(app), cli::add_merge(app),
-                                     cli::add_export(app),     cli::add_growth(app)};
+  // One try around everything: building the command line can throw too (out of memory).
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "intervote: " << e.what() << " (see --help)\n";
-    return 2;
-  }
-  try {
+    CLI::App app{"intervote: action selection by voting over continuous alternatives"};
+    app.set_version_flag("--version", std::string("intervote ") + kVersion);
+    app.require_subcommand(1);
+    std::vector<cli::Command> commands{cli::add_decide(app),     cli::add_vote(app),
+                                       cli::add_experiment(app), cli::add_merge(app),
+                                       cli::add_export(app),     cli::add_growth(app)};
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+      return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+      std::cerr << "intervote: " << e.what() << " (see --help)\n";
+      return 2;
+    }
     for (const cli::Command& c : commands)
       if (c.app->parsed()) return c.run();
   } catch (const InputError& e) {

@@ -46,7 +46,10 @@ class World {
   std::vector<Cell> perceive(Vec2 p, double radius, bool edge) const;
 
  private:
-  std::size_t index(Cell c) const { return static_cast<std::size_t>(c.y * width_ + c.x); }
+  std::size_t index(Cell c) const {
+    return static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width_) +
+           static_cast<std::size_t>(c.x);
+  }
 
   int width_;
   int height_;
