@@ -93,7 +93,6 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
   struct Release {
     Scratch& s;
     bool owner;
-    // NOLINTNEXTLINE(bugprone-exception-escape): moving an empty BoxList in allocates nothing
     ~Release() {
       constexpr std::size_t kKeep = 1024;  // candidates, boxes of one candidate
       Restricted& r = s.restricted;

@@ -13,7 +13,8 @@ Alternative Alternative::from_bounds(const Domain& d,
                                      const std::string& field) {
   Alternative a = any(d);
   for (const auto& [name, v] : bounds) {
-    const std::string f = field + "." + name;
+    std::string f = field + '.';
+    f += name;
     const std::size_t i = d.index(name, f);
     if (!a.indifferent[i]) throw InputError(f, "component named twice");
     a.box[i] = make_interval(d[i], v.lo, v.hi, /*within_domain=*/true, f);

@@ -137,8 +137,10 @@ void PavedRegion::settle(Box b) {
   };
   const auto take = [&](Box face) {
     const Verdict v = judge(face);
-    if (v == Verdict::inside) cells_.push_back({std::move(face), true});
-    if (v == Verdict::boundary) settle(std::move(face));  // a face has a dimension less: ends
+    if (v == Verdict::inside)
+      cells_.push_back({std::move(face), true});
+    else if (v == Verdict::boundary)
+      settle(std::move(face));  // a face has a dimension less: ends
   };
   // One face holds the set when the rest of the cell, from the next double on, is outside.
   for (std::size_t i = 0; i < d.size(); ++i) {
