@@ -22,7 +22,7 @@ std::string describe(const Task& task) {
          std::to_string(task.run) + " (seed " + std::to_string(task.seed) + ")";
 }
 
-std::string message_of(std::exception_ptr e) {
+std::string message_of(const std::exception_ptr& e) {
   try {
     std::rethrow_exception(e);
   } catch (const std::exception& x) {
