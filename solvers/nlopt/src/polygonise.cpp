@@ -118,7 +118,7 @@ class Tracer {
         if (it == next_.end()) break;  // cannot happen: every node has a successor
         v = it->second;
       }
-      out.push_back(simplify(std::move(ring)));
+      out.push_back(simplify(ring));
     }
     return out;
   }
@@ -183,7 +183,7 @@ class Tracer {
   }
 
   // Drops vertices in the middle of an axis-parallel run (border and grid-line stretches).
-  static Ring simplify(Ring ring) {
+  static Ring simplify(const Ring& ring) {
     auto run = [](const Vertex& u, const Vertex& v, const Vertex& w) {
       return (u[0] == v[0] && v[0] == w[0]) || (u[1] == v[1] && v[1] == w[1]);
     };
@@ -255,8 +255,10 @@ std::vector<Polygon> polygonise(const PredicateRestriction& r, std::size_t i, st
   for (Ring& ring : tracer.rings()) {
     if (ring.size() < 3) continue;
     const double a = signed_area(ring);
-    if (a > 0) polygons.push_back({std::move(ring), {}});
-    if (a < 0) holes.push_back(std::move(ring));
+    if (a > 0)
+      polygons.push_back({std::move(ring), {}});
+    else if (a < 0)
+      holes.push_back(std::move(ring));
   }
   for (Ring& h : holes) {
     // The smallest outer ring around the hole (rings never cross, so one vertex decides).
