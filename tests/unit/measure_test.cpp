@@ -163,6 +163,7 @@ TEST(PreferenceMeasure, IndifferentEverywhereRanksAllEqual) {
   PreferenceOptions o;
   const std::vector<Box> agenda{{{0, 3}, {0, 360}}, {{1, 1}, {20, 40}}, {{2, 3}, {100, 300}}};
   std::vector<double> m;
+  m.reserve(agenda.size());
   for (const Box& b : agenda)
     m.push_back(intervote::preference_measure(kMotion, o, {any}, b));
   EXPECT_EQ(m, (std::vector<double>{0, 0, 0}));
