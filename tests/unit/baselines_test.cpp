@@ -25,7 +25,7 @@ std::shared_ptr<const Domain> motion() {
 }
 
 Behavior wants(const Domain& d, std::string name,
-               std::vector<std::pair<std::string, Interval>> bounds) {
+               const std::vector<std::pair<std::string, Interval>>& bounds) {
   return {std::move(name), {Alternative::from_bounds(d, bounds)}, {}};
 }
 

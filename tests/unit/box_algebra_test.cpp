@@ -320,7 +320,7 @@ TEST(Inside, ArcsAcrossTheSeam) {
 
 TEST(SameRegion, KeepAndForbidThatChangeNothingReturnTheRegionItself) {
   const RegionPtr region = std::make_shared<BoxRegion>(kMotion, Box{{1, 2}, {350, 10}});
-  auto apply = [&](std::vector<std::pair<std::string, Interval>> bounds, Mode mode) {
+  auto apply = [&](const std::vector<std::pair<std::string, Interval>>& bounds, Mode mode) {
     return BoxRestriction::from_bounds(kMotion, bounds, mode)->apply(region);
   };
   EXPECT_EQ(apply({{"heading", {340, 20}}}, Mode::keep).get(), region.get());
