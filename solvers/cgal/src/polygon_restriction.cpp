@@ -96,6 +96,7 @@ std::unique_ptr<Polygon_set_2> on_band(const Plane& plane, std::unique_ptr<Polyg
                            dy};
       Polygon_set_2 copy;
       std::vector<Polygon_with_holes_2> moved;
+      moved.reserve(polys.size());
       for (const Polygon_with_holes_2& p : polys)
         moved.push_back(detail::shifted(p, t));
       copy.insert(moved.begin(), moved.end());
