@@ -178,7 +178,9 @@ void bm_stage(benchmark::State& state, const std::string& method, Stage stage) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   std::string path = INTERVOTE_WORKLOAD_FILE;
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
@@ -216,4 +218,15 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "intervote_bench_workload: " << e.what() << '\n';
+    return 1;
+  }
 }

@@ -28,8 +28,8 @@ RegionPtr box_region(const std::shared_ptr<const Domain>& d, Box b) {
 }
 
 std::shared_ptr<PolygonRestriction> poly(const std::shared_ptr<const Domain>& d,
-                                         std::array<std::string, 2> over, Ring outer, Mode mode,
-                                         std::vector<Ring> holes = {}) {
+                                         const std::array<std::string, 2>& over, const Ring& outer,
+                                         Mode mode, const std::vector<Ring>& holes = {}) {
   return std::make_shared<PolygonRestriction>(d, over, outer, holes, mode);
 }
 
