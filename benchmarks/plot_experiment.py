@@ -141,6 +141,19 @@ FIGURES = [
 ]
 
 
+def save_figure(fig, outdir, name, dpi=150):
+    """Writes OUTDIR/NAME.png and .svg (the SVG without a date, so reruns are byte-identical),
+    closes the figure and returns the paths."""
+    paths = []
+    for ext in ("png", "svg"):
+        path = os.path.join(outdir, f"{name}.{ext}")
+        fig.savefig(path, dpi=dpi, metadata={"Date": None} if ext == "svg" else None)
+        paths.append(path)
+    import matplotlib.pyplot as plt  # loaded already by the caller, which drew the figure
+    plt.close(fig)
+    return paths
+
+
 def plot(groups, outdir, title):
     try:
         import matplotlib
@@ -177,11 +190,7 @@ def plot(groups, outdir, title):
         else:
             ax.legend(fontsize="small")
         fig.tight_layout()
-        for ext in ("png", "svg"):
-            path = os.path.join(outdir, f"{name}.{ext}")
-            fig.savefig(path, dpi=150, metadata={"Date": None} if ext == "svg" else None)
-            written.append(path)
-        plt.close(fig)
+        written += save_figure(fig, outdir, name)
     return written
 
 

@@ -27,7 +27,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_experiment import (  # noqa: E402  (after the path above)
-    UsageError, choose_experiment, mean_ci, open_database, wilson)
+    UsageError, choose_experiment, mean_ci, open_database, save_figure, wilson)
 
 # DESIGN.md §3.7's order; other selectors follow by name.
 SELECTOR_ORDER = ["median", "uniform", "normal-current", "closest-current", "proposer",
@@ -148,13 +148,7 @@ def plot(groups, selectors, outdir, title):
         ax.grid(True, axis="y", alpha=0.3)
     fig.suptitle(title, fontsize="medium")
     fig.tight_layout()
-    written = []
-    for ext in ("png", "svg"):
-        path = os.path.join(outdir, f"selectors.{ext}")
-        fig.savefig(path, dpi=150, metadata={"Date": None} if ext == "svg" else None)
-        written.append(path)
-    plt.close(fig)
-    return written
+    return save_figure(fig, outdir, "selectors")
 
 
 def main(argv):
