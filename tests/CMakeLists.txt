@@ -1,16 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Read by UndefinedBehaviorSanitizer only (the asan preset): CGAL's own downcasts, see the file.
-set(INTERVOTE_TEST_ENVIRONMENT "UBSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/cmake/ubsan.supp")
-
 # One GoogleTest executable per unit: intervote_test(NAME source.cpp ...).
 function(intervote_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE intervote::core GTest::gtest GTest::gtest_main
                         intervote_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "${INTERVOTE_TEST_ENVIRONMENT}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(unit)

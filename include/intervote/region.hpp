@@ -71,9 +71,12 @@ class Region : public std::enable_shared_from_this<Region> {
   // undecided pieces); 0 for exact kinds.
   virtual std::size_t undecided() const { return 0; }
 
-  // A point drawn uniformly from the set, or nullopt if the kind cannot draw one.
+  // A point drawn uniformly from the set, or nullopt if the kind cannot draw one. A point
+  // returned is one contains() holds.
   virtual std::optional<Point> sample(Rng& rng) const = 0;
-  // The point of the set nearest to x in normalized distance, or nullopt when empty.
+  // The point of the set nearest to x in normalized distance, or nullopt when empty. A point
+  // returned is one contains() holds, so a set that holds no double point (an exact polygon
+  // sliver thinner than rounding) gives nullopt from both, though it is not empty().
   virtual std::optional<Point> nearest(const Point& x) const = 0;
 
  private:

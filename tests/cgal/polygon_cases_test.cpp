@@ -307,6 +307,33 @@ TEST(PolygonCases, RejectedInput) {
               poly(kMotion, sh, {{0, 0}, {1, 0}, {1, 1e9}}, Mode::keep);
             }),
             "polygon.points");  // more than 64 turns of the heading
+  // A speed 2^40 widths (3 each) past the range overflows CGAL's double filters; 1e12 does not.
+  EXPECT_EQ(field_of([&] {
+              poly(kMotion, sh, {{0, 0}, {1, 0}, {3 + 0x1p40 * 3 * 1.01, 10}}, Mode::keep);
+            }),
+            "polygon.points[2]");
+  EXPECT_EQ(field_of([&] {
+              poly(kMotion, sh, {{0, 0}, {1, 0}, {1e12, 10}}, Mode::keep);
+            }),
+            "no error");
+}
+
+TEST(PolygonCases, SliverThinnerThanRoundingHoldsNoDoublePoint) {
+  // A triangle from (-12.4375, 5.8e-275) to two points 7.7e-304 apart (a fuzzing finding): at
+  // x in [-11.875, -11.125] it is about 1e-578 thick, so no double point lies in it. The region
+  // is not empty (exact), but sample() and nearest() find no point rather than one outside.
+  const auto d = std::make_shared<const Domain>(
+      std::vector<Component>{{"x", -12, -11, false}, {"y", 0, 10, false}});
+  const auto sliver =
+      poly(d, {"x", "y"},
+           {{-12.4375, 5.7878714351305954e-275}, {7.7468171457786723e-304, 0}, {0, 0}}, Mode::keep);
+  const RegionPtr r = sliver->apply(box_region(d, {{-11.875, -11.125}, {0, 10}}));
+  ASSERT_FALSE(r->empty());
+  intervote::Rng rng(3);
+  for (int k = 0; k < 20; ++k)
+    EXPECT_FALSE(r->sample(rng));
+  EXPECT_FALSE(r->nearest({-11.5, 5}));
+  EXPECT_FALSE(r->nearest({-11.5, 0}));
 }
 
 }  // namespace

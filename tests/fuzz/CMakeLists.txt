@@ -1,8 +1,6 @@
 # libFuzzer targets (INTERVOTE_BUILD_FUZZERS, clang; see README.md). Each is also a ctest entry
 # that replays its seed corpus once (-runs=0), so the findings kept there stay fixed.
 set(INTERVOTE_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
-# CGAL's own downcasts are not findings (see the file); scripts/fuzz sets the same.
-set(INTERVOTE_FUZZ_ENVIRONMENT "UBSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/cmake/ubsan.supp")
 
 function(intervote_fuzzer name)
   add_executable(${name} ${name}.cpp)
@@ -10,7 +8,6 @@ function(intervote_fuzzer name)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   add_test(NAME ${name}_corpus COMMAND ${name} -runs=0 ${INTERVOTE_FUZZ_CORPUS}/${name})
-  set_tests_properties(${name}_corpus PROPERTIES ENVIRONMENT "${INTERVOTE_FUZZ_ENVIRONMENT}")
 endfunction()
 
 intervote_fuzzer(fuzz_box_algebra)
@@ -36,4 +33,3 @@ endif()
 target_compile_options(fuzz_decide PRIVATE -fsanitize=fuzzer)
 target_link_options(fuzz_decide PRIVATE -fsanitize=fuzzer)
 add_test(NAME fuzz_decide_corpus COMMAND fuzz_decide -runs=0 ${INTERVOTE_FUZZ_CORPUS}/fuzz_decide)
-set_tests_properties(fuzz_decide_corpus PROPERTIES ENVIRONMENT "${INTERVOTE_FUZZ_ENVIRONMENT}")

@@ -15,6 +15,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <optional>
@@ -40,6 +42,13 @@ struct Case {
   std::shared_ptr<const Domain> domain;
   Box box;
   bool box_has_a_point = false;  // degenerate on some component
+  struct Spec {
+    PolygonRestriction::Mode mode;
+    std::array<std::string, 2> over;
+    PolygonRestriction::Ring outer;
+    std::vector<PolygonRestriction::Ring> holes;
+  };
+  std::vector<Spec> specs;  // what the restrictions are made of
   std::vector<std::shared_ptr<const PolygonRestriction>> restrictions;
 };
 
@@ -98,10 +107,16 @@ Case decode(Bytes& in) {
     std::vector<PolygonRestriction::Ring> holes(in.below(3));
     for (auto& h : holes)
       h = ring(in, d, over, 6);
-    k.restrictions.push_back(
-        std::make_shared<PolygonRestriction>(k.domain, names, outer, holes, mode, "polygon"));
+    k.specs.push_back({mode, names, outer, holes});
   }
   return k;
+}
+
+// Throws InputError for a refused polygon.
+void make_restrictions(Case& k) {
+  for (const Case::Spec& s : k.specs)
+    k.restrictions.push_back(std::make_shared<PolygonRestriction>(k.domain, s.over, s.outer,
+                                                                  s.holes, s.mode, "polygon"));
 }
 
 // A point of the box drawn at random, off the box's bounds and the domain's linear edges (where
@@ -132,6 +147,29 @@ bool off_every_edge(const Case& k, const Point& x) {
   for (const auto& r : k.restrictions)
     if (r->classify(around) == Verdict::boundary) return false;
   return true;
+}
+
+// With INTERVOTE_FUZZ_VERBOSE set: the decoded case, to read a finding.
+void describe(const Case& k) {
+  if (std::getenv("INTERVOTE_FUZZ_VERBOSE") == nullptr) return;
+  const Domain& d = *k.domain;
+  for (std::size_t i = 0; i < d.size(); ++i)
+    std::fprintf(stderr, "%s [%g, %g]%s box [%.17g, %.17g]\n", d[i].name.c_str(), d[i].min,
+                 d[i].max, d[i].circular ? " circular" : "", k.box[i].lo, k.box[i].hi);
+  auto ring = [](const char* what, const PolygonRestriction::Ring& r) {
+    std::fprintf(stderr, "  %s", what);
+    for (const auto& v : r)
+      std::fprintf(stderr, " (%.17g, %.17g)", v[0], v[1]);
+    std::fprintf(stderr, "\n");
+  };
+  for (const Case::Spec& s : k.specs) {
+    std::fprintf(stderr, "%s over (%s, %s)\n",
+                 s.mode == PolygonRestriction::Mode::keep ? "keep" : "forbid", s.over[0].c_str(),
+                 s.over[1].c_str());
+    ring("outer", s.outer);
+    for (const auto& h : s.holes)
+      ring("hole ", h);
+  }
 }
 
 void check(const Case& k) {
@@ -173,12 +211,14 @@ void check(const Case& k) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > 512) return 0;
   Bytes in(data, size);
-  std::optional<Case> k;
+  Case k;
   try {
     k = decode(in);
+    describe(k);
+    make_restrictions(k);
   } catch (const InputError&) {
     return 0;  // a refused polygon: the contract for bad input
   }
-  check(*k);
+  check(k);
   return 0;
 }

@@ -240,10 +240,8 @@ void nearest_in(const Plane& plane, const PlaneSet& s, double tx, double ty, Pla
     best = {c.x, c.y, c.dist2, true};
     return;
   }
-  // No candidate could be moved into its polygon (a sliver thinner than rounding): the nearest
-  // one as it is.
-  if (!cands.empty() && cands.front().dist2 < best.dist2)
-    best = {cands.front().x, cands.front().y, cands.front().dist2, true};
+  // No candidate could be moved into its polygon: a sliver thinner than rounding, which may
+  // hold no double point at all. Nothing is found rather than a point outside the set.
 }
 
 }  // namespace
@@ -297,7 +295,8 @@ std::optional<Point> PolygonRegion::sample(Rng& rng) const {
     p[i] = th.a.x() == th.b.x() ? a[0] : a[0] + u * (b[0] - a[0]);
     p[j] = th.a.y() == th.b.y() ? a[1] : a[1] + u * (b[1] - a[1]);
     draw_rest(d, plane_, th.rest, rng, p);
-    return p;
+    // A slanted segment holds few double points: rounding may put p off it.
+    return contains(p) ? std::optional<Point>(p) : nearest(p);
   }
   const Cell& cell = cells_[chosen.cell];
   const Polygon_with_holes_2& poly = cell.shape->polygons()[chosen.index];
@@ -340,9 +339,11 @@ std::optional<Point> PolygonRegion::nearest(const Point& x) const {
   const double tx = wrap(plane_.x(), x[i]), ty = wrap(plane_.y(), x[j]);
   std::optional<Point> best;
   double best_d = 0;
+  // Only points the region holds: a point rounded off a sliver or a slanted segment is not one.
   auto offer = [&](Point p) {
     p[i] = wrap(plane_.x(), p[i]);
     p[j] = wrap(plane_.y(), p[j]);
+    if (!contains(p)) return;
     const double dist = normalized_distance(d, p, x);
     if (!best || dist < best_d) {
       best = std::move(p);
@@ -382,7 +383,14 @@ std::optional<Point> PolygonRegion::nearest(const Point& x) const {
       }
     p[i] = bx;
     p[j] = by;
-    offer(std::move(p));
+    offer(p);
+    // The projection rounded off a slanted segment: its ends, when they are doubles.
+    for (const Point_2* e : {&t.a, &t.b}) {
+      const auto q = to_double(*e);
+      p[i] = q[0];
+      p[j] = q[1];
+      offer(p);
+    }
   }
   return best;
 }

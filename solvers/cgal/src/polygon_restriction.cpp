@@ -21,6 +21,9 @@ using json_in::member;
 namespace {
 
 constexpr long max_periods = 64;
+// How far a vertex may lie from its component's range, in widths of the component. CGAL's
+// filtered predicates compute with doubles first; far larger coordinates overflow them.
+constexpr double max_reach = 0x1p40;
 
 Plane plane_of(const Domain& d, const std::array<std::string, 2>& over, const std::string& field) {
   const std::size_t a = d.index(over[0], element(member(field, "over"), 0));
@@ -30,14 +33,23 @@ Plane plane_of(const Domain& d, const std::array<std::string, 2>& over, const st
 }
 
 // A checked ring, in the plane's (first, second) order, counter-clockwise.
-Polygon_2 ring(const PolygonRestriction::Ring& r, bool swap, const std::string& field) {
+Polygon_2 ring(const PolygonRestriction::Ring& r, const Plane& plane, bool swap,
+               const std::string& field) {
   if (r.size() < 3)
     throw InputError(field, "needs at least 3 vertices, got " + std::to_string(r.size()));
+  auto too_far = [](const Component& c, double v) {
+    return v < c.min - max_reach * c.width() || v > c.max + max_reach * c.width();
+  };
   Polygon_2 p;
   for (std::size_t k = 0; k < r.size(); ++k) {
     const auto& v = r[k];
     if (!std::isfinite(v[0]) || !std::isfinite(v[1]))
       throw InputError(element(field, k), "coordinates must be finite numbers");
+    const double x = swap ? v[1] : v[0], y = swap ? v[0] : v[1];
+    for (const auto& [c, value] : {std::pair{&plane.x(), x}, std::pair{&plane.y(), y}})
+      if (too_far(*c, value))
+        throw InputError(element(field, k),
+                         "lies more than 2^40 widths of '" + c->name + "' outside its range");
     if (k > 0 && v == r[k - 1]) throw InputError(element(field, k), "repeats the previous vertex");
     p.push_back(swap ? Point_2(v[1], v[0]) : Point_2(v[0], v[1]));
   }
@@ -142,10 +154,10 @@ namespace {
 // The set of one shape: its outer ring minus its holes.
 std::unique_ptr<Polygon_set_2> shape_set(const PolygonRestriction::Ring& outer,
                                          const std::vector<PolygonRestriction::Ring>& holes,
-                                         bool swap, const std::string& field) {
-  auto raw = std::make_unique<Polygon_set_2>(ring(outer, swap, member(field, "points")));
+                                         const Plane& plane, bool swap, const std::string& field) {
+  auto raw = std::make_unique<Polygon_set_2>(ring(outer, plane, swap, member(field, "points")));
   for (std::size_t h = 0; h < holes.size(); ++h)
-    raw->difference(ring(holes[h], swap, element(member(field, "holes"), h)));
+    raw->difference(ring(holes[h], plane, swap, element(member(field, "holes"), h)));
   if (raw->is_empty()) throw InputError(member(field, "holes"), "cover the whole polygon");
   return raw;
 }
@@ -158,7 +170,7 @@ PolygonRestriction::PolygonRestriction(std::shared_ptr<const Domain> domain,
                                        const std::string& field)
     : domain_(std::move(domain)), plane_(plane_of(*domain_, over, field)), mode_(mode) {
   const bool swap = domain_->index(over[0], field) > domain_->index(over[1], field);
-  init(shape_set(outer, holes, swap, field), field);
+  init(shape_set(outer, holes, plane_, swap, field), field);
 }
 
 PolygonRestriction::PolygonRestriction(std::shared_ptr<const Domain> domain,
@@ -170,7 +182,7 @@ PolygonRestriction::PolygonRestriction(std::shared_ptr<const Domain> domain,
   const bool swap = domain_->index(over[0], field) > domain_->index(over[1], field);
   auto raw = std::make_unique<Polygon_set_2>();
   for (std::size_t k = 0; k < shapes.size(); ++k)
-    raw->join(*shape_set(shapes[k].outer, shapes[k].holes, swap, element(field, k)));
+    raw->join(*shape_set(shapes[k].outer, shapes[k].holes, plane_, swap, element(field, k)));
   init(std::move(raw), element(field, 0));
 }
 

@@ -27,8 +27,9 @@ class PolygonRestriction final : public Restriction {
 
   // Throws InputError naming the field: `field.over[k]` (unknown component), `field.over` (one
   // component twice), `field.points[k]` / `field.holes[h][k]` (a non-finite or repeated
-  // vertex), `field.points` / `field.holes[h]` (fewer than 3 vertices, zero area,
-  // self-intersecting, or spanning more than 64 periods of a circular component).
+  // vertex, or one more than 2^40 widths of its component outside the component's range),
+  // `field.points` / `field.holes[h]` (fewer than 3 vertices, zero area, self-intersecting, or
+  // spanning more than 64 periods of a circular component).
   PolygonRestriction(std::shared_ptr<const Domain> domain, const std::array<std::string, 2>& over,
                      const Ring& outer, const std::vector<Ring>& holes, Mode mode,
                      const std::string& field = "polygon");
