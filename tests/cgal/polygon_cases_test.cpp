@@ -337,3 +337,28 @@ TEST(PolygonCases, SliverThinnerThanRoundingHoldsNoDoublePoint) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(PolygonCases, SubnormalVertexIsRefused) {
+  // A fuzzing finding: a triangle with a vertex at the smallest subnormal, forbidden on a box
+  // through the seam after a kept rectangle, crashed inside CGAL (its segment intersection read
+  // an empty result: the filters fail on 1 and 2 ulps of 0; 3 ulps and 1e-320 passed). Refused.
+  const auto d = std::make_shared<const Domain>(
+      std::vector<Component>{{"c0", 0, 10, false}, {"c1", 0, 16, true}});
+  try {
+    poly(d, {"c0", "c1"}, {{-5, 4.9406564584124654e-324}, {-4.375, 0}, {0, 0}}, Mode::forbid);
+    ADD_FAILURE() << "a subnormal vertex was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "polygon.points[0]");
+  }
+  // A tiny normal coordinate is kept, and decided exactly.
+  const auto keep = poly(d, {"c0", "c1"}, {{2.5, -4}, {7.5, -4}, {7.5, 20}, {2.5, 20}}, Mode::keep);
+  const auto forbid = poly(d, {"c0", "c1"}, {{-5, 1e-300}, {-4.375, 0}, {0, 0}}, Mode::forbid);
+  const RegionPtr r = forbid->apply(keep->apply(box_region(d, {{0, 10}, {12, 4}})));
+  EXPECT_TRUE(r->contains({5, 14}));
+  EXPECT_TRUE(r->contains({5, 2}));
+  EXPECT_FALSE(r->contains({1, 2}));
+}
+
+}  // namespace

@@ -45,6 +45,12 @@ Polygon_2 ring(const PolygonRestriction::Ring& r, const Plane& plane, bool swap,
     const auto& v = r[k];
     if (!std::isfinite(v[0]) || !std::isfinite(v[1]))
       throw InputError(element(field, k), "coordinates must be finite numbers");
+    // CGAL's filtered arithmetic fails on the smallest subnormals (a crash in its segment
+    // intersection, found by fuzz_polygon): 0 or a normal double only.
+    if (std::fpclassify(v[0]) == FP_SUBNORMAL || std::fpclassify(v[1]) == FP_SUBNORMAL)
+      throw InputError(element(field, k),
+                       "coordinates must be 0 or normal numbers (a subnormal, of magnitude below "
+                       "2.2e-308, is refused)");
     const double x = swap ? v[1] : v[0], y = swap ? v[0] : v[1];
     for (const auto& [c, value] : {std::pair{&plane.x(), x}, std::pair{&plane.y(), y}})
       if (too_far(*c, value))
