@@ -361,4 +361,29 @@ TEST(PolygonCases, SubnormalVertexIsRefused) {
   EXPECT_FALSE(r->contains({1, 2}));
 }
 
+TEST(PolygonCases, HairlineRingSamplesInsideOrNothing) {
+  // A fuzzing finding: a hole one hair (about 6e-304) short of its outer ring leaves a sliver
+  // whose edges are shorter than rounding; nearest() projected onto one with 0/0 and handed NaN
+  // to GMP, which aborts. Points from sample() and nearest() are in the region, or there are none.
+  const auto d = std::make_shared<const Domain>(
+      std::vector<Component>{{"c0", 0, 10, false}, {"c1", -16, -15, true}});
+  const auto k =
+      poly(d, {"c0", "c1"}, {{2.5, -16.4375}, {3.75, -15.625}, {7.5, 1.0938463305820285e-303}},
+           Mode::keep, {{{2.5, -16.4375}, {3.75, -15.625}, {7.5, 1.7227411842106156e-303}}});
+  const RegionPtr r = k->apply(box_region(d, {{0, 10}, {-16, -15}}));
+  ASSERT_FALSE(r->empty());
+  intervote::Rng rng(5);
+  for (int n = 0; n < 20; ++n) {
+    if (const auto x = r->sample(rng)) {
+      EXPECT_TRUE(r->contains(*x));
+    }
+  }
+  for (const Point& x : {Point{5, -15.5}, Point{0, -16}, Point{10, -15}}) {
+    if (const auto p = r->nearest(x)) {
+      EXPECT_TRUE(r->contains(*p));
+    }
+  }
+  EXPECT_FALSE(r->contains({std::nan(""), -15.5}));
+}
+
 }  // namespace

@@ -1,6 +1,7 @@
 #include "intervote/cgal/polygon_region.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "intervote/restriction.hpp"
 #include "region_support.hpp"
@@ -140,6 +141,7 @@ Box PolygonRegion::hull() const {
 }
 
 bool PolygonRegion::contains(const Point& x) const {
+  if (!std::isfinite(x[plane_.first()]) || !std::isfinite(x[plane_.second()])) return false;
   const Point_2 p = detail::plane_point(plane_, x);
   std::vector<Point_2> twins;
   plane_.twins(p, twins);

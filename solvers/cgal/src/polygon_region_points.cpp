@@ -92,6 +92,7 @@ std::vector<Triangle> triangulate(const Polygon_with_holes_2& p) {
 // --------------------------------------------------------------------------------------
 
 bool plane_in(const Plane& plane, const Polygon_with_holes_2& p, double x, double y) {
+  if (!std::isfinite(x) || !std::isfinite(y)) return false;  // no exact number (GMP aborts)
   std::vector<Point_2> twins;
   plane.twins(Point_2(x, y), twins);
   for (const Point_2& t : twins)
@@ -169,7 +170,9 @@ void project(const Point_2& pa, const Point_2& pb, double tx, double ty, double 
   }
   const double ux = (tx - a[0]) / wx, uy = (ty - a[1]) / wy;
   const double vx = (b[0] - a[0]) / wx, vy = (b[1] - a[1]) / wy;
-  const double t = std::clamp((ux * vx + uy * vy) / (vx * vx + vy * vy), 0.0, 1.0);
+  // An edge shorter than rounding (its squared length underflows): its first end.
+  const double length2 = vx * vx + vy * vy;
+  const double t = length2 > 0 ? std::clamp((ux * vx + uy * vy) / length2, 0.0, 1.0) : 0.0;
   qx = t == 1.0 ? b[0] : a[0] + t * (b[0] - a[0]);
   qy = t == 1.0 ? b[1] : a[1] + t * (b[1] - a[1]);
 }
