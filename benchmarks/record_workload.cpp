@@ -5,6 +5,7 @@
 //   intervote_record_workload [--per-rate N] [--seed S] OUT.json
 
 #include <cstdlib>
+#include <exception>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -19,7 +20,9 @@
 #include "intervote/version.hpp"
 #include "workload.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int record(int argc, char** argv) {
   namespace iv = intervote;
   CLI::App app{"Records the decision inputs of the default experiment for the benchmarks"};
   std::size_t per_rate = 100;
@@ -79,4 +82,15 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return record(argc, argv);
+  } catch (const std::exception& e) {  // an invalid configuration, out of memory
+    std::cerr << "intervote_record_workload: " << e.what() << '\n';
+    return 1;
+  }
 }

@@ -38,7 +38,8 @@ Outcome run(const std::string& args, const std::string& input = "") {
   std::ofstream(in) << input;
   const std::string cmd =
       std::string(INTERVOTE_BIN) + " " + args + " <" + in + " >" + out + " 2>" + err;
-  const int raw = std::system(cmd.c_str());
+  // The tests of this file run one at a time in their process: no other thread calls system.
+  const int raw = std::system(cmd.c_str());  // NOLINT(concurrency-mt-unsafe)
   Outcome r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   r.out = slurp(out);

@@ -43,7 +43,7 @@ std::string numbered(char prefix, int k) {
 }
 
 std::string write(const std::string& name, const std::string& text) {
-  const std::string path = scratch_file(name);
+  std::string path = scratch_file(name);
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }

@@ -77,8 +77,9 @@ TEST(growth, NestedIntervalsOverSeveralComponentsGiveTheirGrid) {
     std::size_t n, k, pieces;
   };
   for (const Expect& e :
-       {Expect{2, 1, 2}, Expect{2, 2, 4}, Expect{3, 3, 8}, Expect{6, 6, 64}, Expect{2, 3, 3 * 2},
-        Expect{2, 5, 4 * 3}, Expect{3, 7, 4 * 3 * 3}, Expect{4, 9, 4 * 3 * 3 * 3}}) {
+       {Expect{2, 1, 2}, Expect{2, 2, 4}, Expect{3, 3, 8}, Expect{6, 6, 64},
+        Expect{2, 3, std::size_t{3} * 2}, Expect{2, 5, std::size_t{4} * 3},
+        Expect{3, 7, std::size_t{4} * 3 * 3}, Expect{4, 9, std::size_t{4} * 3 * 3 * 3}}) {
     const GrowthRow r = adversarial(GrowthShape::interval, e.n, SplitPolicy::pieces, e.k);
     ASSERT_EQ(r.status, GrowthStatus::ok) << r.note;
     EXPECT_EQ(r.entries, e.pieces) << e.n << " " << e.k;
@@ -224,7 +225,7 @@ TEST(growth, ShapesWithoutTheirSolverAreSkipped) {
 }
 
 TEST(growth, BadOptionsNameTheOption) {
-  auto field_of = [](GrowthOptions o) {
+  auto field_of = [](const GrowthOptions& o) {
     try {
       run_growth(o);
     } catch (const InputError& e) {

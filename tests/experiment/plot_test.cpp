@@ -85,7 +85,7 @@ TEST(experiment_plot, ClearErrors) {
       << missing.output;
   EXPECT_FALSE(std::filesystem::exists(dir.file("missing.sqlite")));
 
-  std::ofstream{dir.file("empty.sqlite")};
+  std::ofstream{dir.file("empty.sqlite")}.close();  // an empty file
   const Outcome empty = plot(quoted(dir.file("empty.sqlite")) + " " + quoted(dir.file("o")));
   EXPECT_EQ(empty.status, 2);
   EXPECT_NE(empty.output.find("empty"), std::string::npos) << empty.output;

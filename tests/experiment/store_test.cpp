@@ -182,7 +182,7 @@ TEST(experiment_store, RefusesFilesThatAreNotResults) {
   EXPECT_FALSE(std::filesystem::exists(missing));
 
   const auto empty = dir.file("empty.sqlite");
-  std::ofstream{empty};
+  std::ofstream{empty}.close();  // an empty file
   EXPECT_NE(open_error(empty, Store::Access::read_only).find("empty database"), std::string::npos);
   EXPECT_EQ(open_error(empty), "");  // read-write: an empty file becomes a results database
 

@@ -113,6 +113,7 @@ TEST(Expression, PredicateFormMatchesTruthValue) {
 TEST(Expression, CompilesFromSeveralThreads) {
   const auto d = nltest::xyz();
   std::vector<std::thread> threads;
+  threads.reserve(4);
   std::vector<int> wrong(4, 0);
   for (int t = 0; t < 4; ++t)
     threads.emplace_back([&, t] {

@@ -242,6 +242,7 @@ TEST(PredicateRestriction, OneRestrictionFromManyThreads) {
   }
   std::atomic<long> mismatches{0};
   std::vector<std::thread> threads;
+  threads.reserve(4);
   for (int t = 0; t < 4; ++t)
     threads.emplace_back([&] {
       for (int rep = 0; rep < 5; ++rep)

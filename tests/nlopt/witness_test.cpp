@@ -1,8 +1,9 @@
 // find_witness: never a false witness, thin sets found, NLopt's failure modes contained,
 // bit-for-bit determinism.
 
+#include <bit>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 #include <stdexcept>
 #include <thread>
 #include <type_traits>
@@ -153,7 +154,8 @@ TEST(Witness, SameSeedSameWitnessBitForBit) {
     const auto w2 = find_witness(*d, b, rs, c);
     ASSERT_TRUE(w1);
     ASSERT_TRUE(w2);
-    EXPECT_EQ(std::memcmp(w1->data(), w2->data(), sizeof(double) * 2), 0);
+    for (std::size_t i = 0; i < 2; ++i)  // bit for bit
+      EXPECT_EQ(std::bit_cast<std::uint64_t>((*w1)[i]), std::bit_cast<std::uint64_t>((*w2)[i]));
     EXPECT_EQ(a.next(), c.next());  // the generators advanced alike
   }
 }
@@ -170,6 +172,7 @@ TEST(Witness, ConcurrentSearchesGiveTheSameWitnesses) {
   }
   std::vector<int> mismatches(4, 0);
   std::vector<std::thread> threads;
+  threads.reserve(4);
   for (int t = 0; t < 4; ++t)
     threads.emplace_back([&, t] {
       for (std::uint64_t seed = 0; seed < 16; ++seed) {
