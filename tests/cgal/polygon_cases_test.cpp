@@ -306,7 +306,15 @@ TEST(PolygonCases, RejectedInput) {
   EXPECT_EQ(field_of([&] {
               poly(kMotion, sh, {{0, 0}, {1, 0}, {1, 1e9}}, Mode::keep);
             }),
-            "polygon.points");  // more than 64 turns of the heading
+            "polygon.points");  // more than 4 turns of the heading
+  EXPECT_EQ(field_of([&] {
+              poly(kMotion, sh, {{0, -300}, {1, -300}, {1, 1200}}, Mode::keep);
+            }),
+            "polygon.points");  // 1500 degrees: 4 1/6 turns
+  EXPECT_EQ(field_of([&] {
+              poly(kMotion, sh, {{0, -300}, {1, -300}, {1, 1140}}, Mode::keep);
+            }),
+            "no error");  // exactly 4 turns
   // A speed 2^40 widths (3 each) past the range overflows CGAL's double filters; 1e12 does not.
   EXPECT_EQ(field_of([&] {
               poly(kMotion, sh, {{0, 0}, {1, 0}, {3 + 0x1p40 * 3 * 1.01, 10}}, Mode::keep);
@@ -365,12 +373,14 @@ TEST(PolygonCases, HairlineRingSamplesInsideOrNothing) {
   // A fuzzing finding: a hole one hair (about 6e-304) short of its outer ring leaves a sliver
   // whose edges are shorter than rounding; nearest() projected onto one with 0/0 and handed NaN
   // to GMP, which aborts. Points from sample() and nearest() are in the region, or there are none.
+  // (The finding's second component was circular, of width 1: that polygon now spans too many
+  // periods, so here it is linear.)
   const auto d = std::make_shared<const Domain>(
-      std::vector<Component>{{"c0", 0, 10, false}, {"c1", -16, -15, true}});
+      std::vector<Component>{{"c0", 0, 10, false}, {"c1", -17, 1, false}});
   const auto k =
       poly(d, {"c0", "c1"}, {{2.5, -16.4375}, {3.75, -15.625}, {7.5, 1.0938463305820285e-303}},
            Mode::keep, {{{2.5, -16.4375}, {3.75, -15.625}, {7.5, 1.7227411842106156e-303}}});
-  const RegionPtr r = k->apply(box_region(d, {{0, 10}, {-16, -15}}));
+  const RegionPtr r = k->apply(box_region(d, {{0, 10}, {-17, 1}}));
   ASSERT_FALSE(r->empty());
   intervote::Rng rng(5);
   for (int n = 0; n < 20; ++n) {
@@ -378,7 +388,7 @@ TEST(PolygonCases, HairlineRingSamplesInsideOrNothing) {
       EXPECT_TRUE(r->contains(*x));
     }
   }
-  for (const Point& x : {Point{5, -15.5}, Point{0, -16}, Point{10, -15}}) {
+  for (const Point& x : {Point{5, -15.5}, Point{0, -16}, Point{7.5, 1e-303}}) {
     if (const auto p = r->nearest(x)) {
       EXPECT_TRUE(r->contains(*p));
     }

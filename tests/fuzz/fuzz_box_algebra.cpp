@@ -158,7 +158,7 @@ bool expected(const Case& k, const Point& x) {
 
 // With INTERVOTE_FUZZ_VERBOSE set: the decoded case and its pieces, to read a finding.
 void describe(const Case& k, const BoxList& pieces) {
-  if (std::getenv("INTERVOTE_FUZZ_VERBOSE") == nullptr) return;
+  if (!fuzz::verbose()) return;
   const Domain& d = *k.domain;
   auto box = [&](const Box& b) {
     for (std::size_t i = 0; i < d.size(); ++i)

@@ -88,7 +88,7 @@ void check_point(const Domain& d, const nlopt::Expression& e, const nlopt::Enclo
   for (std::size_t i = 0; i < d.size(); ++i)
     at.push_back({x[i], x[i]});
   const nlopt::Enclosure exact = e.enclose(at);
-  if (std::getenv("INTERVOTE_FUZZ_VERBOSE") != nullptr)  // to read a finding
+  if (fuzz::verbose())  // to read a finding
     std::fprintf(
         stderr, "%s at (%.17g, %.17g, %.17g): %.17g in [%.17g, %.17g] (box [%.17g, %.17g]%s)\n",
         e.text().c_str(), x[0], x[1], x[2], g, exact.lower(), exact.upper(), box_value.lower(),

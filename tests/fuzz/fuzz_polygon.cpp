@@ -151,7 +151,7 @@ bool off_every_edge(const Case& k, const Point& x) {
 
 // With INTERVOTE_FUZZ_VERBOSE set: the decoded case, to read a finding.
 void describe(const Case& k) {
-  if (std::getenv("INTERVOTE_FUZZ_VERBOSE") == nullptr) return;
+  if (!fuzz::verbose()) return;
   const Domain& d = *k.domain;
   for (std::size_t i = 0; i < d.size(); ++i)
     std::fprintf(stderr, "%s [%g, %g]%s box [%.17g, %.17g]\n", d[i].name.c_str(), d[i].min,

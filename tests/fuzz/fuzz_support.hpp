@@ -28,6 +28,14 @@ class Bytes {
   std::size_t size_;
 };
 
+// Whether INTERVOTE_FUZZ_VERBOSE is set: then the targets print the case they decoded.
+inline bool verbose() {
+  // Read once; a target sets no environment variable and runs on one thread.
+  static const bool set =
+      std::getenv("INTERVOTE_FUZZ_VERBOSE") != nullptr;  // NOLINT(concurrency-mt-unsafe)
+  return set;
+}
+
 // A broken invariant is a finding: say which, then abort so libFuzzer keeps the input.
 [[noreturn]] inline void fail(const char* what, const char* file, int line) {
   std::fprintf(stderr, "%s:%d: invariant broken: %s\n", file, line, what);

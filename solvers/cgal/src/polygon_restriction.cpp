@@ -20,7 +20,10 @@ using json_in::member;
 
 namespace {
 
-constexpr long max_periods = 64;
+// A polygon may reach a few periods past a circular component (a heading from -10 to 370); its
+// copies on the band number up to about (2 max_periods + 1)^2 on two circles, and one made of
+// tiny exact coordinates costs seconds each under the sanitizers (a fuzz_polygon timeout).
+constexpr long max_periods = 4;
 // How far a vertex may lie from its component's range, in widths of the component. CGAL's
 // filtered predicates compute with doubles first; far larger coordinates overflow them.
 constexpr double max_reach = 0x1p40;
@@ -77,10 +80,10 @@ Polygon_2 ring(const PolygonRestriction::Ring& r, const Plane& plane, bool swap,
 std::pair<long, long> copies(const Component& c, double lo, double hi, const std::string& field) {
   if (!c.circular) return {0, 0};
   const double p = c.width();
-  const double first = std::ceil((c.min - hi) / p) - 1, last = std::floor((c.max - lo) / p) + 1;
-  if (!(last - first <= 2 * max_periods))
+  if (!(hi - lo <= static_cast<double>(max_periods) * p))
     throw InputError(
         field, "spans more than " + std::to_string(max_periods) + " periods of '" + c.name + "'");
+  const double first = std::ceil((c.min - hi) / p) - 1, last = std::floor((c.max - lo) / p) + 1;
   return {static_cast<long>(first), static_cast<long>(last)};
 }
 

@@ -30,7 +30,7 @@ class PolygonRestriction final : public Restriction {
   // repeated vertex, or one more than 2^40 widths of its component outside the component's
   // range),
   // `field.points` / `field.holes[h]` (fewer than 3 vertices, zero area, self-intersecting, or
-  // spanning more than 64 periods of a circular component).
+  // spanning more than 4 periods of a circular component).
   PolygonRestriction(std::shared_ptr<const Domain> domain, const std::array<std::string, 2>& over,
                      const Ring& outer, const std::vector<Ring>& holes, Mode mode,
                      const std::string& field = "polygon");
