@@ -20,9 +20,10 @@ using json_in::member;
 
 namespace {
 
-// A polygon may reach a few periods past a circular component (a heading from -10 to 370); its
-// copies on the band number up to about (2 max_periods + 1)^2 on two circles, and one made of
-// tiny exact coordinates costs seconds each under the sanitizers (a fuzz_polygon timeout).
+// A polygon may span a few periods of a circular component (a heading from -10 to 370): its
+// copies on the band are at most (max_periods + 3)^2 on two circles. With 64 periods there
+// were hundreds, and a polygon of tiny exact coordinates took 28 s under the sanitizers (a
+// fuzz_polygon timeout).
 constexpr long max_periods = 4;
 // How far a vertex may lie from its component's range, in widths of the component. CGAL's
 // filtered predicates compute with doubles first; far larger coordinates overflow them.

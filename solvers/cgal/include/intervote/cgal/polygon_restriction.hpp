@@ -28,9 +28,8 @@ class PolygonRestriction final : public Restriction {
   // Throws InputError naming the field: `field.over[k]` (unknown component), `field.over` (one
   // component twice), `field.points[k]` / `field.holes[h][k]` (a non-finite, subnormal or
   // repeated vertex, or one more than 2^40 widths of its component outside the component's
-  // range),
-  // `field.points` / `field.holes[h]` (fewer than 3 vertices, zero area, self-intersecting, or
-  // spanning more than 4 periods of a circular component).
+  // range), `field.points` / `field.holes[h]` (fewer than 3 vertices, zero area,
+  // self-intersecting, or spanning more than 4 periods of a circular component).
   PolygonRestriction(std::shared_ptr<const Domain> domain, const std::array<std::string, 2>& over,
                      const Ring& outer, const std::vector<Ring>& holes, Mode mode,
                      const std::string& field = "polygon");
