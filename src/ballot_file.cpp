@@ -53,7 +53,7 @@ BallotFile read_ballot_file(const json& j) {
       } else {
         group.push_back(take(entry, gf));
       }
-      ballot.order.push_back(std::move(group));
+      ballot.add_group(group);
     }
     for (std::size_t a = 0; a < seen.size(); ++a)
       if (!seen[a]) throw InputError(bf, "does not rank '" + f.alternatives[a] + "'");

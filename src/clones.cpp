@@ -35,8 +35,8 @@ Ballot group_ballot(const Ballot& b, const std::vector<std::size_t>& group_of, s
                     Clones clones) {
   std::vector<double> key(groups, 0.0), count(groups, 0.0);
   std::vector<bool> seen(groups, false);
-  for (std::size_t place = 0; place < b.order.size(); ++place)
-    for (std::size_t i : b.order[place]) {
+  for (std::size_t place = 0; place < b.groups(); ++place)
+    for (std::size_t i : b.group(place)) {
       const std::size_t g = group_of[i];
       const double p = static_cast<double>(place);
       key[g] = clones == Clones::best ? (seen[g] ? std::min(key[g], p) : p) : key[g] + p;
@@ -51,12 +51,13 @@ Ballot group_ballot(const Ballot& b, const std::vector<std::size_t>& group_of, s
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t x, std::size_t y) { return key[x] < key[y]; });
   Ballot out;
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    if (k == 0 || key[order[k]] != key[order[k - 1]]) out.order.emplace_back();
-    out.order.back().push_back(order[k]);
-  }
-  for (auto& g : out.order)
-    std::sort(g.begin(), g.end());
+  for (std::size_t begin = 0, k = 1; k <= order.size(); ++k)
+    if (k == order.size() || key[order[k]] != key[order[begin]]) {
+      std::sort(order.begin() + static_cast<std::ptrdiff_t>(begin),
+                order.begin() + static_cast<std::ptrdiff_t>(k));
+      out.add_group(std::span<const std::size_t>(order.data() + begin, k - begin));
+      begin = k;
+    }
   return out;
 }
 
@@ -114,11 +115,13 @@ CloneVote vote_with_clones(const VotingRule& rule, Clones clones,
   std::vector<std::vector<double>> rm;
   for (std::size_t b = 0; b < ballots.size(); ++b) {
     Ballot r;
-    for (const auto& tied : ballots[b].order) {
-      std::vector<std::size_t> kept;
-      for (std::size_t i : tied)
-        if (local[i] < n) kept.push_back(local[i]);
-      if (!kept.empty()) r.order.push_back(std::move(kept));
+    for (std::size_t place = 0; place < ballots[b].groups(); ++place) {
+      bool tied = false;  // with the last kept alternative, in this group
+      for (std::size_t i : ballots[b].group(place))
+        if (local[i] < n) {
+          r.add(local[i], tied);
+          tied = true;
+        }
     }
     rb.push_back(std::move(r));
     std::vector<double> m;

@@ -7,7 +7,8 @@ void InverseBorda::add_points(const Ballot& ballot, const std::vector<bool>* liv
   auto alive = [live](std::size_t a) { return live == nullptr || (*live)[a]; };
   std::size_t position = 1;  // first position the next group occupies
   std::size_t rank = 1;      // dense rank of the next group
-  for (const auto& group : ballot.order) {
+  for (std::size_t g = 0; g < ballot.groups(); ++g) {
+    const std::span<const std::size_t> group = ballot.group(g);
     std::size_t k = 0;
     for (std::size_t a : group)
       k += alive(a) ? 1 : 0;

@@ -91,10 +91,6 @@ double preference_measure(const Domain& d, const PreferenceOptions& o,
   return best;
 }
 
-bool tie(double a, double b) {
-  return std::fabs(a - b) <= 1e-9 * std::max({1.0, std::fabs(a), std::fabs(b)});
-}
-
 Measure parse_measure(std::string_view s, const std::string& field) {
   if (s == "hausdorff") return Measure::hausdorff;
   if (s == "dissemblance") return Measure::dissemblance;

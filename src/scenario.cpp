@@ -279,7 +279,7 @@ ordered_json to_json(const Scenario& s, const Decision& dec) {
   out["agenda"] = std::move(agenda);
   ordered_json ballots = ordered_json::array();
   for (std::size_t b = 0; b < dec.ballots.size(); ++b)
-    ballots.push_back({{"behavior", s.behaviors[b].name}, {"order", dec.ballots[b].order}});
+    ballots.push_back({{"behavior", s.behaviors[b].name}, {"order", dec.ballots[b].order()}});
   out["ballots"] = std::move(ballots);
   ordered_json scores = ordered_json::array();
   for (double v : dec.scores)

@@ -24,16 +24,15 @@ std::vector<double> VotingRule::scores(const Profile& p) const {
     // Built only on failure: this runs on every decision.
     auto field = [b] { return "ballots[" + std::to_string(b) + "]"; };
     std::size_t counted = 0;
-    for (const auto& group : p.ballots[b].order)
-      for (std::size_t a : group) {
-        if (a >= p.alternatives)
-          throw InputError(field(), "ranks alternative " + std::to_string(a) + " of " +
-                                        std::to_string(p.alternatives));
-        if (seen[a] == b + 1)
-          throw InputError(field(), "ranks alternative " + std::to_string(a) + " twice");
-        seen[a] = b + 1;
-        ++counted;
-      }
+    for (std::size_t a : p.ballots[b].ranked()) {
+      if (a >= p.alternatives)
+        throw InputError(field(), "ranks alternative " + std::to_string(a) + " of " +
+                                      std::to_string(p.alternatives));
+      if (seen[a] == b + 1)
+        throw InputError(field(), "ranks alternative " + std::to_string(a) + " twice");
+      seen[a] = b + 1;
+      ++counted;
+    }
     if (counted != p.alternatives)
       throw InputError(field(), "ranks " + std::to_string(counted) + " alternatives, not " +
                                     std::to_string(p.alternatives));

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,8 +32,10 @@ double component_measure(const Component& c, Measure m, Scale s, const Interval&
 // proposal is not indifferent; with several proposals, the smallest; with none, 0.
 double preference_measure(const Domain& d, const PreferenceOptions& o,
                           const std::vector<Alternative>& proposals, const Box& hull);
-// Two measures tie when |a - b| <= 1e-9 * max(1, |a|, |b|).
-bool tie(double a, double b);
+// Two measures tie when |a - b| <= 1e-9 * max(1, |a|, |b|). Inline: every ranking calls it.
+inline bool tie(double a, double b) {
+  return std::fabs(a - b) <= 1e-9 * std::max({1.0, std::fabs(a), std::fabs(b)});
+}
 
 Measure parse_measure(std::string_view s, const std::string& field);
 Combine parse_combine(std::string_view s, const std::string& field);

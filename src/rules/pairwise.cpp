@@ -7,8 +7,8 @@ std::vector<std::vector<double>> pairwise(const Profile& p) {
   std::vector<std::vector<double>> d(n, std::vector<double>(n, 0.0));
   std::vector<std::size_t> group(n);
   for (const Ballot& b : p.ballots) {
-    for (std::size_t g = 0; g < b.order.size(); ++g)
-      for (std::size_t a : b.order[g])
+    for (std::size_t g = 0; g < b.groups(); ++g)
+      for (std::size_t a : b.group(g))
         group[a] = g;
     for (std::size_t a = 0; a < n; ++a)
       for (std::size_t c = 0; c < n; ++c)

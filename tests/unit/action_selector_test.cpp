@@ -110,9 +110,9 @@ TEST(ActionSelector, ScenarioByHand) {
 
   // Ballots: GoFast 0 > {1,2}; Goal 1 > 2 > 0 (1.222 < 1.444); Avoid 2 > 1 > 0 (1.222 < 1.278).
   ASSERT_EQ(d.ballots.size(), 3u);
-  EXPECT_EQ(d.ballots[0].order, (Groups{{0}, {1, 2}}));
-  EXPECT_EQ(d.ballots[1].order, (Groups{{1}, {2}, {0}}));
-  EXPECT_EQ(d.ballots[2].order, (Groups{{2}, {1}, {0}}));
+  EXPECT_EQ(d.ballots[0].order(), (Groups{{0}, {1, 2}}));
+  EXPECT_EQ(d.ballots[1].order(), (Groups{{1}, {2}, {0}}));
+  EXPECT_EQ(d.ballots[2].order(), (Groups{{2}, {1}, {0}}));
 
   // Scores (average ties): item0 1 + 3 + 3 = 7; item1 2.5 + 1 + 2 = 5.5; item2 2.5 + 2 + 1 = 5.5.
   EXPECT_EQ(d.scores, (std::vector<double>{7, 5.5, 5.5}));
@@ -152,7 +152,7 @@ void expect_same(const Decision& a, const Decision& b) {
   }
   ASSERT_EQ(a.ballots.size(), b.ballots.size());
   for (std::size_t i = 0; i < a.ballots.size(); ++i)
-    EXPECT_EQ(a.ballots[i].order, b.ballots[i].order);
+    EXPECT_EQ(a.ballots[i].order(), b.ballots[i].order());
   EXPECT_EQ(a.measures, b.measures);
   EXPECT_EQ(a.scores, b.scores);
   EXPECT_EQ(a.winner, b.winner);

@@ -10,7 +10,7 @@ namespace {
 using Groups = std::vector<std::vector<std::size_t>>;
 
 Groups rank(const std::vector<double>& m) {
-  return intervote::rank_by_measure(m).order;
+  return intervote::rank_by_measure(m).order();
 }
 
 TEST(Ballot, StrictOrderSmallestFirst) {

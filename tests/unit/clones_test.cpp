@@ -18,7 +18,7 @@ using namespace intervote;
 Ballot strict(std::initializer_list<std::size_t> order) {
   Ballot b;
   for (std::size_t a : order)
-    b.order.push_back({a});
+    b.add(a);
   return b;
 }
 

@@ -109,7 +109,7 @@ TEST(Property, RandomDecisions) {
     for (std::size_t b = 0; b < dec.ballots.size(); ++b) {
       std::vector<int> seen(n, 0);
       double prev_max = -1;
-      for (const auto& group : dec.ballots[b].order) {
+      for (const auto& group : dec.ballots[b].order()) {
         double lo = 1e300, hi = -1e300;
         for (std::size_t i : group) {
           ASSERT_LT(i, n);

@@ -168,8 +168,8 @@ TEST(PreferenceMeasure, IndifferentEverywhereRanksAllEqual) {
     m.push_back(intervote::preference_measure(kMotion, o, {any}, b));
   EXPECT_EQ(m, (std::vector<double>{0, 0, 0}));
   const intervote::Ballot ballot = intervote::rank_by_measure(m);
-  ASSERT_EQ(ballot.order.size(), 1u);
-  EXPECT_EQ(ballot.order[0], (std::vector<std::size_t>{0, 1, 2}));
+  ASSERT_EQ(ballot.groups(), 1u);
+  EXPECT_EQ(ballot.order()[0], (std::vector<std::size_t>{0, 1, 2}));
   // No proposal at all: also 0.
   EXPECT_EQ(intervote::preference_measure(kMotion, o, {}, agenda[1]), 0.0);
 }

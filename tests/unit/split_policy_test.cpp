@@ -102,9 +102,9 @@ TEST(SplitPolicy, BoxesGivesEachCellInCanonicalOrder) {
   }
   // The proposer's hausdorff to each: [0,4]x[0,10]: 6/10; [4,6]x[0,4]: 4/10 + 6/10;
   // [4,6]x[6,10]: 6/10 + 4/10; [6,10]x[0,10]: 6/10. The strip cells tie, the slab cells tie.
-  EXPECT_EQ(d.ballots[0].order, (Groups{{0, 3}, {1, 2}}));
+  EXPECT_EQ(d.ballots[0].order(), (Groups{{0, 3}, {1, 2}}));
   // "hole" proposes nothing: it ranks every cell equal.
-  EXPECT_EQ(d.ballots[1].order, (Groups{{0, 1, 2, 3}}));
+  EXPECT_EQ(d.ballots[1].order(), (Groups{{0, 1, 2, 3}}));
   // Average ties: cells 0 and 3 get 1.5 + 2.5, cells 1 and 2 get 3.5 + 2.5.
   EXPECT_EQ(d.scores, (std::vector<double>{4, 6, 6, 4}));
   EXPECT_EQ(*d.winner, 0u);  // tie-break first

@@ -18,7 +18,7 @@ using Scores = std::vector<double>;
 void add(std::vector<Ballot>& out, int k, const std::string& order) {
   Ballot b;
   for (char c : order)
-    b.order.push_back({static_cast<std::size_t>(c - 'A')});
+    b.add(static_cast<std::size_t>(c - 'A'));
   for (int i = 0; i < k; ++i)
     out.push_back(b);
 }
@@ -58,7 +58,7 @@ TEST(VotingRules, TennesseeCapital) {
   auto ballots = [&](int k, const std::string& order) {
     Ballot x;
     for (char c : order)
-      x.order.push_back({std::string("MNCK").find(c)});
+      x.add(std::string("MNCK").find(c));
     for (int i = 0; i < k; ++i)
       b.push_back(x);
   };
@@ -125,12 +125,14 @@ TEST(VotingRules, ApprovalAndRangeReadTheMeasures) {
 }
 
 TEST(VotingRules, KemenyRefusesMoreThanItsLimit) {
-  std::vector<Ballot> b(1);
-  for (std::size_t a = 0; a < 17; ++a)
-    b[0].order.push_back({a});
-  EXPECT_THROW(scores("kemeny", b, 17), LimitError);
-  b[0].order.pop_back();
-  const Scores s = scores("kemeny", b, 16);  // 2^16 subsets: fine
+  auto strict = [](std::size_t n) {  // one ballot, 0 > 1 > ... > n - 1
+    std::vector<Ballot> b(1);
+    for (std::size_t a = 0; a < n; ++a)
+      b[0].add(a);
+    return b;
+  };
+  EXPECT_THROW(scores("kemeny", strict(17), 17), LimitError);
+  const Scores s = scores("kemeny", strict(16), 16);  // 2^16 subsets: fine
   EXPECT_EQ(s[0], 0);
   EXPECT_GT(s[15], 0);
 }
@@ -168,15 +170,14 @@ TEST(VotingRules, CondorcetWinnerProperty) {
       for (std::size_t a = n; a-- > 1;)
         std::swap(perm[a], perm[rng.index(a + 1)]);
       for (std::size_t a : perm) {
-        if (ballot.order.empty() || rng.uniform() < 0.75) ballot.order.emplace_back();
-        ballot.order.back().push_back(a);
+        ballot.add(a, !(ballot.empty() || rng.uniform() < 0.75));
       }
     }
     std::vector<std::vector<int>> d(n, std::vector<int>(n, 0));
     for (const Ballot& ballot : b) {
       std::vector<std::size_t> g(n);
-      for (std::size_t k = 0; k < ballot.order.size(); ++k)
-        for (std::size_t a : ballot.order[k])
+      for (std::size_t k = 0; k < ballot.groups(); ++k)
+        for (std::size_t a : ballot.group(k))
           g[a] = k;
       for (std::size_t x = 0; x < n; ++x)
         for (std::size_t y = 0; y < n; ++y)
