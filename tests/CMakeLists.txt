@@ -6,6 +6,11 @@ function(intervote_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE intervote::core GTest::gtest GTest::gtest_main
                         intervote_warnings)
+  # The test programs themselves at -O1: a third of their build time was the optimiser on
+  # GoogleTest's macros. The libraries under test keep the build type's flags.
+  if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
+    target_compile_options(${name} PRIVATE -O1)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
