@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "intervote/detail/small_vector.hpp"
+
 #include "intervote/measure.hpp"
 
 namespace intervote {
@@ -35,23 +37,16 @@ Ballot::Groups Ballot::order() const {
 }
 
 Ballot rank_by_measure(std::span<const double> measures) {
-  Ballot out;  // sorted in place: no other buffer
-  auto& idx = out.ranked_;
-  idx.resize(measures.size());
+  boost::container::small_vector<std::size_t, 32> idx(measures.size());
   std::iota(idx.begin(), idx.end(), std::size_t{0});
   // (measure, index) is a total order: std::sort is deterministic and needs no buffer.
   std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
     return measures[a] < measures[b] || (measures[a] == measures[b] && a < b);
   });
-  // Close each group, then put it in agenda order.
-  std::size_t begin = 0;
-  for (std::size_t k = 1; k <= idx.size(); ++k)
-    if (k == idx.size() || !tie(measures[idx[k]], measures[idx[begin]])) {
-      std::sort(idx.begin() + static_cast<std::ptrdiff_t>(begin),
-                idx.begin() + static_cast<std::ptrdiff_t>(k));
-      out.ends_.push_back(k);
-      begin = k;
-    }
+  Ballot out;
+  out.add_ranked(
+      std::span<std::size_t>(idx.data(), idx.size()),
+      [&](std::size_t first, std::size_t a) { return tie(measures[first], measures[a]); });
   return out;
 }
 

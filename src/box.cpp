@@ -248,6 +248,11 @@ Box hull(const Domain& d, std::span<const Box> boxes) {
   return h;
 }
 
+void sort_canonical(BoxList& boxes) {
+  if (!std::is_sorted(boxes.begin(), boxes.end(), canonical_less))
+    std::sort(boxes.begin(), boxes.end(), canonical_less);
+}
+
 bool canonical_less(const Box& a, const Box& b) {
   for (std::size_t i = 0; i < a.size(); ++i)
     if (a[i].lo != b[i].lo) return a[i].lo < b[i].lo;

@@ -10,9 +10,7 @@ namespace intervote {
 
 BoxRegion::BoxRegion(std::shared_ptr<const Domain> domain, BoxList boxes)
     : Region(std::move(domain)), boxes_(std::move(boxes)) {
-  // Usually sorted already (the box path sorts its lists): then no box is moved.
-  if (!std::is_sorted(boxes_.begin(), boxes_.end(), canonical_less))
-    std::sort(boxes_.begin(), boxes_.end(), canonical_less);
+  sort_canonical(boxes_);
 }
 
 BoxRegion::BoxRegion(std::shared_ptr<const Domain> domain, Box box)

@@ -51,13 +51,7 @@ Ballot group_ballot(const Ballot& b, const std::vector<std::size_t>& group_of, s
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t x, std::size_t y) { return key[x] < key[y]; });
   Ballot out;
-  for (std::size_t begin = 0, k = 1; k <= order.size(); ++k)
-    if (k == order.size() || key[order[k]] != key[order[begin]]) {
-      std::sort(order.begin() + static_cast<std::ptrdiff_t>(begin),
-                order.begin() + static_cast<std::ptrdiff_t>(k));
-      out.add_group(std::span<const std::size_t>(order.data() + begin, k - begin));
-      begin = k;
-    }
+  out.add_ranked(order, [&](std::size_t x, std::size_t y) { return key[x] == key[y]; });
   return out;
 }
 

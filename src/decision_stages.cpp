@@ -98,8 +98,7 @@ void restrict_candidates(const std::shared_ptr<const Domain>& domain,
   }
   if (out.box_path)
     for (std::size_t j = 0; j < out.size; ++j)
-      if (!std::is_sorted(out.boxes[j].begin(), out.boxes[j].end(), canonical_less))
-        std::sort(out.boxes[j].begin(), out.boxes[j].end(), canonical_less);
+      sort_canonical(out.boxes[j]);
 }
 
 namespace {

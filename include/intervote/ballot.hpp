@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -26,6 +27,21 @@ class Ballot {
   void add(std::size_t a, bool tied_with_last = false);
   // Appends a group (nothing when it is empty).
   void add_group(std::span<const std::size_t> group);
+  // Appends alternatives sorted best first, cut into tie groups: each joins the group being
+  // built while tied(the group's first, it) holds. Each group is put in agenda order.
+  template <class Tied>
+  void add_ranked(std::span<const std::size_t> best_first, Tied tied) {
+    std::size_t begin = ranked_.size();
+    ranked_.insert(ranked_.end(), best_first.begin(), best_first.end());  // one allocation at most
+    ends_.reserve(ends_.size() + best_first.size());  // at most a group per alternative
+    for (std::size_t k = begin + 1; k <= ranked_.size(); ++k)
+      if (k == ranked_.size() || !tied(ranked_[begin], ranked_[k])) {
+        std::sort(ranked_.begin() + static_cast<std::ptrdiff_t>(begin),
+                  ranked_.begin() + static_cast<std::ptrdiff_t>(k));
+        ends_.push_back(k);
+        begin = k;
+      }
+  }
 
   std::size_t groups() const { return ends_.size(); }
   // Group g, best first: the alternatives tied at that place.
@@ -44,8 +60,6 @@ class Ballot {
   }
 
  private:
-  friend Ballot rank_by_measure(std::span<const double> measures);
-
   boost::container::small_vector<std::size_t, 8> ranked_;
   boost::container::small_vector<std::size_t, 8> ends_;  // group g is [ends_[g-1], ends_[g])
 };

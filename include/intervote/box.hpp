@@ -78,5 +78,7 @@ inline Box hull(const Domain& d, const BoxList& boxes) {
 // Canonical order of boxes (DESIGN §3.3): lower bounds lexicographically in component order,
 // then upper bounds.
 bool canonical_less(const Box& a, const Box& b);
+// Sorts boxes into canonical order, moving none when they are in it already (the usual case).
+void sort_canonical(BoxList& boxes);
 
 }  // namespace intervote
