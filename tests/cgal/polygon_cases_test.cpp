@@ -344,10 +344,6 @@ TEST(PolygonCases, SliverThinnerThanRoundingHoldsNoDoublePoint) {
   EXPECT_FALSE(r->nearest({-11.5, 0}));
 }
 
-}  // namespace
-
-namespace {
-
 TEST(PolygonCases, SubnormalVertexIsRefused) {
   // A fuzzing finding: a triangle with a vertex at the smallest subnormal, forbidden on a box
   // through the seam after a kept rectangle, crashed inside CGAL (its segment intersection read

@@ -320,7 +320,7 @@ TEST(sim_episode, RejectsBadInput) {
   const SimConfig c;
   const Method m = method_by_name("product");
   try {
-    const Episode e(c, m, 101, 1);
+    const Episode episode(c, m, 101, 1);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "rate");
@@ -332,7 +332,7 @@ TEST(sim_episode, RejectsBadInput) {
   SimConfig crowded;
   crowded.obstacle_share = 0.6;
   try {
-    const Episode e(crowded, m, 100, 1);
+    const Episode episode(crowded, m, 100, 1);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "rate");
