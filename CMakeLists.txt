@@ -25,7 +25,6 @@ endif()
 
 include(GNUInstallDirs)
 
-find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # headers only: Container (inline boxes)
 
 # Warnings for the project's own targets only.
@@ -33,15 +32,18 @@ add_library(intervote_warnings INTERFACE)
 target_compile_options(intervote_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion $<$<BOOL:${INTERVOTE_WERROR}>:-Werror>)
 
+# Each library owns its headers (include/ for the core, <library>/include for the others);
+# arrows point down only: cli -> experiment -> sim -> solvers -> io -> core.
 add_subdirectory(src)
-add_subdirectory(src/experiment)
+add_subdirectory(io)
 if(INTERVOTE_WITH_CGAL)
   add_subdirectory(solvers/cgal)
 endif()
 if(INTERVOTE_WITH_NLOPT)
   add_subdirectory(solvers/nlopt)
 endif()
-add_subdirectory(src/sim)
+add_subdirectory(sim)
+add_subdirectory(experiment)
 if(INTERVOTE_BUILD_CLI)
   add_subdirectory(src/cli)
 endif()
@@ -68,7 +70,7 @@ endif()
 
 # Package: find_package(intervote CONFIG) gives intervote::core.
 include(CMakePackageConfigHelpers)
-install(DIRECTORY include/intervote DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/intervote DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})  # the core's headers
 install(DIRECTORY ${PROJECT_BINARY_DIR}/include/intervote DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT intervoteTargets NAMESPACE intervote::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/intervote)

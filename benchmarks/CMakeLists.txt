@@ -2,18 +2,18 @@ find_package(benchmark REQUIRED)
 
 # One ActionSelector::decide on the paper's agenda, per method (docs/benchmarks.md).
 add_executable(intervote_bench decision_benchmark.cpp)
-target_link_libraries(intervote_bench PRIVATE intervote::core benchmark::benchmark
+target_link_libraries(intervote_bench PRIVATE intervote::core intervote::io benchmark::benchmark
                       benchmark::benchmark_main intervote_warnings)
 
 # One polygon restriction (CGAL) against one box restriction, and a decision with each
 # (docs/benchmarks.md).
 if(TARGET intervote_cgal)
   add_executable(intervote_bench_cgal polygon_benchmark.cpp)
-  target_link_libraries(intervote_bench_cgal PRIVATE intervote::core intervote::cgal
+  target_link_libraries(intervote_bench_cgal PRIVATE intervote::core intervote::io intervote::cgal
                         benchmark::benchmark benchmark::benchmark_main intervote_warnings)
   # Decision time over 2 … 256 behaviours, box and polygon restrictions.
   add_executable(intervote_bench_scaling scaling_benchmark.cpp)
-  target_link_libraries(intervote_bench_scaling PRIVATE intervote::core intervote::cgal
+  target_link_libraries(intervote_bench_scaling PRIVATE intervote::core intervote::io intervote::cgal
                         benchmark::benchmark benchmark::benchmark_main intervote_warnings)
 endif()
 
@@ -22,7 +22,7 @@ endif()
 # (docs/benchmarks.md).
 if(TARGET intervote_cgal AND TARGET intervote_nlopt)
   add_executable(intervote_bench_solvers solver_benchmark.cpp)
-  target_link_libraries(intervote_bench_solvers PRIVATE intervote::core intervote::cgal
+  target_link_libraries(intervote_bench_solvers PRIVATE intervote::core intervote::io intervote::cgal
                         intervote::nlopt benchmark::benchmark benchmark::benchmark_main
                         intervote_warnings)
 endif()
@@ -33,12 +33,12 @@ endif()
 if(TARGET intervote_sim AND TARGET intervote_experiment)
   find_package(CLI11 2.1 REQUIRED)
   add_executable(intervote_record_workload record_workload.cpp)
-  target_link_libraries(intervote_record_workload PRIVATE intervote::core intervote_sim
+  target_link_libraries(intervote_record_workload PRIVATE intervote::core intervote::io intervote_sim
                         intervote_experiment CLI11::CLI11 intervote_warnings)
 endif()
 
 add_executable(intervote_bench_workload workload_benchmark.cpp)
-target_link_libraries(intervote_bench_workload PRIVATE intervote::core benchmark::benchmark
+target_link_libraries(intervote_bench_workload PRIVATE intervote::core intervote::io benchmark::benchmark
                       intervote_warnings)
 target_compile_definitions(intervote_bench_workload PRIVATE
   INTERVOTE_WORKLOAD_FILE="${CMAKE_CURRENT_SOURCE_DIR}/data/paper-workload.json")

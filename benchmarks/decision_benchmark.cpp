@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
-#include "intervote/action_selector.hpp"
-#include "intervote/measure.hpp"
-#include "intervote/options.hpp"
-#include "intervote/propose.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/vote/measure.hpp"
+#include "intervote/pipeline/options.hpp"
+#include "intervote/pipeline/propose.hpp"
 #include "measure_matrix.hpp"
 #include "paper_situation.hpp"
 

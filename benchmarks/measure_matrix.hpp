@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
-#include "intervote/action_selector.hpp"
-#include "intervote/measure.hpp"
-#include "intervote/propose.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/vote/measure.hpp"
+#include "intervote/pipeline/propose.hpp"
 
 namespace intervote::bench {
 

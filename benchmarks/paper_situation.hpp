@@ -17,10 +17,10 @@
 #include <utility>
 #include <vector>
 
-#include "intervote/action_selector.hpp"
-#include "intervote/alternative.hpp"
-#include "intervote/behavior.hpp"
-#include "intervote/box_restriction.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/pipeline/alternative.hpp"
+#include "intervote/pipeline/behavior.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/random.hpp"
 
 namespace intervote::bench {

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "intervote/action_selector.hpp"
-#include "intervote/box_region.hpp"
-#include "intervote/box_restriction.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/region/box_region.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/cgal/polygon_restriction.hpp"
 #include "paper_situation.hpp"
 #include "sector_polygon.hpp"

@@ -9,8 +9,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "intervote/action_selector.hpp"
-#include "intervote/options.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/pipeline/options.hpp"
 #include "paper_situation.hpp"
 #include "sector_polygon.hpp"
 

@@ -22,9 +22,9 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
-#include "intervote/action_selector.hpp"
-#include "intervote/box_region.hpp"
-#include "intervote/box_restriction.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/region/box_region.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/cgal/polygon_restriction.hpp"
 #include "intervote/nlopt/polygonise.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"

@@ -16,10 +16,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "intervote/behavior.hpp"
-#include "intervote/box_restriction.hpp"
+#include "intervote/pipeline/behavior.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/error.hpp"
-#include "intervote/scenario.hpp"
+#include "intervote/io/scenario.hpp"
 
 namespace intervote::bench {
 

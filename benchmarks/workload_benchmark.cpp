@@ -14,14 +14,14 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
-#include "intervote/action_selector.hpp"
-#include "intervote/decision_stages.hpp"
-#include "intervote/measure.hpp"
-#include "intervote/options.hpp"
-#include "intervote/point_selector.hpp"
-#include "intervote/propose.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/pipeline/decision_stages.hpp"
+#include "intervote/vote/measure.hpp"
+#include "intervote/pipeline/options.hpp"
+#include "intervote/select/point_selector.hpp"
+#include "intervote/pipeline/propose.hpp"
 #include "intervote/random.hpp"
-#include "intervote/voting_rule.hpp"
+#include "intervote/vote/voting_rule.hpp"
 #include "measure_matrix.hpp"
 #include "workload.hpp"
 

@@ -4,7 +4,7 @@ include(GoogleTest)
 # One GoogleTest executable per unit: intervote_test(NAME source.cpp ...).
 function(intervote_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE intervote::core GTest::gtest GTest::gtest_main
+  target_link_libraries(${name} PRIVATE intervote::core intervote::io GTest::gtest GTest::gtest_main
                         intervote_warnings)
   # The test programs themselves at -O1: a third of their build time was the optimiser on
   # GoogleTest's macros. The libraries under test keep the build type's flags.

@@ -1,7 +1,9 @@
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace intervote {
 
@@ -22,6 +24,15 @@ class InputError : public Error {
  private:
   std::string field_;
 };
+
+// Field paths for error messages: field + "." + key (key alone when field is empty), and
+// field + "[" + i + "]", e.g. member(element("behaviors", 2), "propose") is "behaviors[2].propose".
+inline std::string member(const std::string& field, std::string_view key) {
+  return field.empty() ? std::string(key) : field + "." + std::string(key);
+}
+inline std::string element(const std::string& field, std::size_t i) {
+  return field + "[" + std::to_string(i) + "]";
+}
 
 // A documented limit was reached (e.g. the agenda cap). The CLI exits with status 3.
 class LimitError : public Error {

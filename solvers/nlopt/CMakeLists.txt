@@ -33,7 +33,7 @@ target_include_directories(intervote_nlopt PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(intervote_nlopt PUBLIC cxx_std_20)
 target_link_libraries(intervote_nlopt
-  PUBLIC intervote::core
+  PUBLIC intervote::core intervote::io
   PRIVATE muparser::muparser ${INTERVOTE_NLOPT_TARGET} Boost::headers
           $<BUILD_INTERFACE:intervote_warnings>)
 

@@ -4,8 +4,8 @@
 
 #include "commands.hpp"
 #include "input.hpp"
-#include "intervote/action_selector.hpp"
-#include "intervote/scenario.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/io/scenario.hpp"
 #include "reader.hpp"
 
 namespace intervote::cli {

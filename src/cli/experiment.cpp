@@ -17,11 +17,11 @@
 #include "intervote/experiment/runner.hpp"
 #include "intervote/experiment/store.hpp"
 #include "intervote/experiment/summary.hpp"
-#include "intervote/json_input.hpp"
+#include "intervote/io/json_input.hpp"
 #include "intervote/sim/config.hpp"
 #include "intervote/sim/episode.hpp"
 #include "intervote/sim/method.hpp"
-#include "intervote/sim/trace.hpp"
+#include "intervote/experiment/trace.hpp"
 #include "reader.hpp"
 
 namespace intervote::cli {
@@ -146,7 +146,7 @@ int run(const ExperimentArgs& a) {
   options.jobs = a.jobs;
   options.trace = a.trace;
   const auto episode = [&](const experiment::Task& t, experiment::Trace* trace) {
-    const sim::StepObserver observe = trace != nullptr ? sim::trace_into(*trace) : nullptr;
+    const sim::StepObserver observe = trace != nullptr ? experiment::trace_into(*trace) : nullptr;
     return sim::run_episode(world, find(t.method), t.rate, t.run, t.seed,
                             trace != nullptr ? &observe : nullptr);
   };

@@ -4,8 +4,8 @@
 
 #include "commands.hpp"
 #include "input.hpp"
-#include "intervote/ballot_file.hpp"
-#include "intervote/json_input.hpp"
+#include "intervote/io/ballot_file.hpp"
+#include "intervote/io/json_input.hpp"
 
 namespace intervote::cli {
 

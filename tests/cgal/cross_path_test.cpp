@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "cgal_support.hpp"
-#include "intervote/action_selector.hpp"
+#include "intervote/pipeline/action_selector.hpp"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include "cgal_support.hpp"
 #include "intervote/error.hpp"
 #include "intervote/random.hpp"
-#include "intervote/restriction.hpp"
+#include "intervote/restriction/restriction.hpp"
 
 namespace {
 

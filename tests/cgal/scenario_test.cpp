@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "cgal_support.hpp"
-#include "intervote/action_selector.hpp"
+#include "intervote/pipeline/action_selector.hpp"
 #include "intervote/cgal/scenario.hpp"
 #include "intervote/error.hpp"
 #include "intervote/random.hpp"

@@ -1,6 +1,6 @@
 // Decides the paper's kind of situation through the installed package and checks the result.
-#include <intervote/action_selector.hpp>
-#include <intervote/box_restriction.hpp>
+#include <intervote/pipeline/action_selector.hpp>
+#include <intervote/restriction/box_restriction.hpp>
 #include <intervote/version.hpp>
 
 #include <iostream>

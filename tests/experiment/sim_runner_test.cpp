@@ -13,7 +13,7 @@
 #include "intervote/sim/config.hpp"
 #include "intervote/sim/episode.hpp"
 #include "intervote/sim/method.hpp"
-#include "intervote/sim/trace.hpp"
+#include "intervote/experiment/trace.hpp"
 #include "support.hpp"
 
 using namespace intervote;
@@ -62,7 +62,7 @@ sim::Method method(const std::string& name) {
 Episode real_episode(std::atomic<std::size_t>* calls = nullptr) {
   return [calls](const Task& t, Trace* trace) {
     if (calls) ++*calls;
-    const sim::StepObserver observe = trace ? sim::trace_into(*trace) : nullptr;
+    const sim::StepObserver observe = trace ? experiment::trace_into(*trace) : nullptr;
     sim::RunResult r = sim::run_episode(kWorld, method(t.method), t.rate, t.run, t.seed,
                                         trace ? &observe : nullptr);
     if (trace)

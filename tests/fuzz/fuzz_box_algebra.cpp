@@ -22,9 +22,9 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "intervote/box.hpp"
-#include "intervote/box_region.hpp"
-#include "intervote/box_restriction.hpp"
+#include "intervote/geometry/box.hpp"
+#include "intervote/region/box_region.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/error.hpp"
 #include "intervote/random.hpp"
 

@@ -15,9 +15,9 @@
 #include <string_view>
 
 #include "fuzz_support.hpp"
-#include "intervote/action_selector.hpp"
+#include "intervote/pipeline/action_selector.hpp"
 #include "intervote/error.hpp"
-#include "intervote/scenario.hpp"
+#include "intervote/io/scenario.hpp"
 #include "reader.hpp"
 
 namespace {

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "intervote/box.hpp"
+#include "intervote/geometry/box.hpp"
 #include "intervote/error.hpp"
 #include "intervote/nlopt/expression.hpp"
 #include "intervote/random.hpp"

@@ -25,12 +25,12 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "intervote/box.hpp"
-#include "intervote/box_region.hpp"
+#include "intervote/geometry/box.hpp"
+#include "intervote/region/box_region.hpp"
 #include "intervote/cgal/polygon_restriction.hpp"
 #include "intervote/error.hpp"
 #include "intervote/random.hpp"
-#include "intervote/restriction.hpp"
+#include "intervote/restriction/restriction.hpp"
 
 namespace {
 

@@ -5,13 +5,13 @@
 #include <cmath>
 #include <numbers>
 
-#include "intervote/action_selector.hpp"
-#include "intervote/box_region.hpp"
-#include "intervote/box_restriction.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/region/box_region.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/error.hpp"
 #include "intervote/nlopt/consensus.hpp"
 #include "intervote/nlopt/scenario.hpp"
-#include "intervote/propose.hpp"
+#include "intervote/pipeline/propose.hpp"
 #include "intervote/random.hpp"
 
 namespace {

@@ -16,9 +16,9 @@
 #include <iomanip>
 #include <sstream>
 
-#include "intervote/action_selector.hpp"
-#include "intervote/box_region.hpp"
-#include "intervote/box_restriction.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/region/box_region.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
 #include "intervote/random.hpp"
 

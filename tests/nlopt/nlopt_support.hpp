@@ -9,10 +9,10 @@
 #include <ostream>
 #include <vector>
 
-#include "intervote/box.hpp"
-#include "intervote/domain.hpp"
+#include "intervote/geometry/box.hpp"
+#include "intervote/geometry/domain.hpp"
 #include "intervote/random.hpp"
-#include "intervote/restriction.hpp"
+#include "intervote/restriction/restriction.hpp"
 
 namespace intervote {
 inline void PrintTo(const Interval& v, std::ostream* os) {

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "intervote/action_selector.hpp"
-#include "intervote/box_region.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/region/box_region.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
-#include "intervote/paved_region.hpp"
+#include "intervote/region/paved_region.hpp"
 
 namespace {
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "intervote/action_selector.hpp"
-#include "intervote/box_region.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/region/box_region.hpp"
 #include "intervote/cgal/polygon_restriction.hpp"
 #include "intervote/nlopt/polygonise.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "intervote/box_region.hpp"
+#include "intervote/region/box_region.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
 #include "nlopt_support.hpp"
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <string>
 
-#include "intervote/action_selector.hpp"
-#include "intervote/box_restriction.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/nlopt/consensus.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
 #include "intervote/random.hpp"

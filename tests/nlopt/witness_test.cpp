@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "intervote/box_restriction.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
 #include "intervote/nlopt/witness.hpp"
 #include "nlopt_support.hpp"

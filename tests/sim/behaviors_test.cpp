@@ -7,9 +7,9 @@
 #include <memory>
 #include <numbers>
 
-#include "intervote/box_restriction.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/error.hpp"
-#include "intervote/propose.hpp"
+#include "intervote/pipeline/propose.hpp"
 #include "intervote/random.hpp"
 #include "intervote/sim/behaviors.hpp"
 #include "intervote/sim/config.hpp"

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <memory>
 
-#include "intervote/box_region.hpp"
+#include "intervote/region/box_region.hpp"
 #include "intervote/random.hpp"
-#include "intervote/restriction.hpp"
+#include "intervote/restriction/restriction.hpp"
 #include "intervote/sim/behaviors.hpp"
 #include "intervote/sim/config.hpp"
 

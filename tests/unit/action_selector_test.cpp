@@ -8,8 +8,8 @@
 #include <set>
 #include <thread>
 
-#include "intervote/action_selector.hpp"
-#include "intervote/box_restriction.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/error.hpp"
 #include "test_support.hpp"
 

@@ -11,8 +11,8 @@
 
 #include "../../benchmarks/allocation_counter.hpp"
 #include "../../benchmarks/workload.hpp"
-#include "intervote/action_selector.hpp"
-#include "intervote/options.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/pipeline/options.hpp"
 
 namespace iv = intervote;
 using iv::bench::t_allocations;

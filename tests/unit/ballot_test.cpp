@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "intervote/ballot.hpp"
+#include "intervote/vote/ballot.hpp"
 
 namespace {
 

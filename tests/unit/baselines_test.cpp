@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "intervote/action_selector.hpp"
-#include "intervote/arbiters.hpp"
-#include "intervote/box_restriction.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/arbiter/arbiters.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/error.hpp"
 #include "intervote/random.hpp"
-#include "intervote/scenario.hpp"
+#include "intervote/io/scenario.hpp"
 
 namespace {
 

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <memory>
 
-#include "intervote/box.hpp"
-#include "intervote/box_region.hpp"
-#include "intervote/box_restriction.hpp"
+#include "intervote/geometry/box.hpp"
+#include "intervote/region/box_region.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/error.hpp"
 #include "test_support.hpp"
 

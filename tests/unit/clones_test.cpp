@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "intervote/action_selector.hpp"
-#include "intervote/box_restriction.hpp"
-#include "intervote/clones.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/restriction/box_restriction.hpp"
+#include "intervote/vote/clones.hpp"
 #include "intervote/error.hpp"
-#include "intervote/inverse_borda.hpp"
+#include "intervote/vote/inverse_borda.hpp"
 #include "intervote/random.hpp"
 
 namespace {

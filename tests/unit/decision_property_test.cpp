@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <memory>
 
-#include "intervote/action_selector.hpp"
+#include "intervote/pipeline/action_selector.hpp"
 #include "property_support.hpp"
 
 namespace {

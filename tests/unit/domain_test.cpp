@@ -4,8 +4,8 @@
 
 #include <limits>
 
-#include "intervote/alternative.hpp"
-#include "intervote/domain.hpp"
+#include "intervote/pipeline/alternative.hpp"
+#include "intervote/geometry/domain.hpp"
 #include "intervote/error.hpp"
 
 namespace {

@@ -2,11 +2,11 @@
 // of the soft ones.
 #include <gtest/gtest.h>
 
-#include "intervote/action_selector.hpp"
-#include "intervote/box_restriction.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/error.hpp"
-#include "intervote/fallback.hpp"
-#include "intervote/scenario.hpp"
+#include "intervote/select/fallback.hpp"
+#include "intervote/io/scenario.hpp"
 
 namespace {
 

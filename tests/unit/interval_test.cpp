@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "intervote/error.hpp"
-#include "intervote/interval.hpp"
+#include "intervote/geometry/interval.hpp"
 #include "test_support.hpp"
 
 namespace {

@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "intervote/error.hpp"
-#include "intervote/inverse_borda.hpp"
+#include "intervote/vote/inverse_borda.hpp"
 #include "intervote/random.hpp"
-#include "intervote/tie_break.hpp"
+#include "intervote/vote/tie_break.hpp"
 
 namespace {
 

@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "intervote/alternative.hpp"
-#include "intervote/ballot.hpp"
+#include "intervote/pipeline/alternative.hpp"
+#include "intervote/vote/ballot.hpp"
 #include "intervote/error.hpp"
-#include "intervote/measure.hpp"
+#include "intervote/vote/measure.hpp"
 
 namespace {
 

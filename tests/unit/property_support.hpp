@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "intervote/box_region.hpp"
-#include "intervote/box_restriction.hpp"
+#include "intervote/region/box_region.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 
 namespace ivprop {
 

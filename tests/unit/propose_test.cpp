@@ -5,9 +5,9 @@
 
 #include <memory>
 
-#include "intervote/box_region.hpp"
+#include "intervote/region/box_region.hpp"
 #include "intervote/error.hpp"
-#include "intervote/propose.hpp"
+#include "intervote/pipeline/propose.hpp"
 #include "test_support.hpp"
 
 namespace {

@@ -7,10 +7,10 @@
 #include <memory>
 #include <set>
 
-#include "intervote/box_region.hpp"
-#include "intervote/box_restriction.hpp"
+#include "intervote/region/box_region.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/error.hpp"
-#include "intervote/point_selectors.hpp"
+#include "intervote/select/point_selectors.hpp"
 #include "intervote/random.hpp"
 
 namespace {

@@ -8,8 +8,8 @@
 #include <ostream>
 #include <vector>
 
-#include "intervote/box.hpp"
-#include "intervote/interval.hpp"
+#include "intervote/geometry/box.hpp"
+#include "intervote/geometry/interval.hpp"
 
 namespace intervote {
 

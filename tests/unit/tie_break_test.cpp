@@ -8,7 +8,7 @@
 
 #include "intervote/error.hpp"
 #include "intervote/random.hpp"
-#include "intervote/tie_break.hpp"
+#include "intervote/vote/tie_break.hpp"
 
 namespace {
 

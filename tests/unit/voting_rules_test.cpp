@@ -7,7 +7,7 @@
 
 #include "intervote/error.hpp"
 #include "intervote/random.hpp"
-#include "intervote/voting_rule.hpp"
+#include "intervote/vote/voting_rule.hpp"
 
 namespace {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "intervote/restriction.hpp"
+#include "intervote/restriction/restriction.hpp"
 #include "region_support.hpp"
 #include "thin.hpp"
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "intervote/cgal/polygon_region.hpp"
-#include "intervote/connected.hpp"
+#include "intervote/region/connected.hpp"
 #include "region_support.hpp"
 #include "thin.hpp"
 

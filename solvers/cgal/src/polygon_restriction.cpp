@@ -6,17 +6,14 @@
 
 #include <CGAL/Polygon_2_algorithms.h>
 
-#include "intervote/box_region.hpp"
+#include "intervote/region/box_region.hpp"
 #include "intervote/cgal/polygon_region.hpp"
 #include "intervote/error.hpp"
-#include "intervote/json_input.hpp"
 #include "region_support.hpp"
 #include "thin.hpp"
 
 namespace intervote::cgal {
 
-using json_in::element;
-using json_in::member;
 
 namespace {
 

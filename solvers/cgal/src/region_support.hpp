@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "intervote/cgal/polygon_region.hpp"
-#include "intervote/restriction.hpp"
+#include "intervote/restriction/restriction.hpp"
 #include "thin.hpp"
 
 namespace intervote::cgal::detail {

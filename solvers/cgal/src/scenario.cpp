@@ -2,7 +2,7 @@
 
 #include "intervote/cgal/polygon_restriction.hpp"
 #include "intervote/error.hpp"
-#include "intervote/json_input.hpp"
+#include "intervote/io/json_input.hpp"
 
 namespace intervote::cgal {
 

@@ -11,7 +11,7 @@
 
 #include "intervote/detail/small_vector.hpp"
 
-#include "intervote/box.hpp"
+#include "intervote/geometry/box.hpp"
 #include "intervote/nlopt/enclosure.hpp"
 
 namespace intervote::nlopt::detail {

@@ -6,7 +6,7 @@
 
 #include <nlopt.hpp>
 
-#include "intervote/propose.hpp"
+#include "intervote/pipeline/propose.hpp"
 #include "search_space.hpp"
 
 namespace intervote::nlopt {

@@ -7,7 +7,7 @@
 
 #include "intervote/detail/small_vector.hpp"
 
-#include "intervote/interval.hpp"
+#include "intervote/geometry/interval.hpp"
 #include "program.hpp"
 
 namespace intervote::nlopt::detail {

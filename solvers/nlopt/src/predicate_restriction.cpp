@@ -7,7 +7,7 @@
 #include <numeric>
 
 #include "intervote/error.hpp"
-#include "intervote/interval.hpp"
+#include "intervote/geometry/interval.hpp"
 
 #include "box_parts.hpp"
 

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "intervote/domain.hpp"
+#include "intervote/geometry/domain.hpp"
 #include "intervote/nlopt/enclosure.hpp"
 
 namespace intervote::nlopt::detail {

@@ -1,6 +1,6 @@
 #include "intervote/nlopt/scenario.hpp"
 
-#include "intervote/json_input.hpp"
+#include "intervote/io/json_input.hpp"
 #include "intervote/nlopt/consensus.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
 

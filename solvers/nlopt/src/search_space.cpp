@@ -5,7 +5,7 @@
 
 #include <nlopt.h>
 
-#include "intervote/box_restriction.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
 
 namespace intervote::nlopt::detail {

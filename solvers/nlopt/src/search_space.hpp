@@ -8,9 +8,9 @@
 #include <span>
 #include <vector>
 
-#include "intervote/box.hpp"
+#include "intervote/geometry/box.hpp"
 #include "intervote/nlopt/witness.hpp"
-#include "intervote/restriction.hpp"
+#include "intervote/restriction/restriction.hpp"
 
 namespace intervote::nlopt::detail {
 

@@ -5,9 +5,9 @@
 
 #include "intervote/detail/small_vector.hpp"
 
-#include "intervote/box.hpp"
+#include "intervote/geometry/box.hpp"
 #include "intervote/cgal/kernel.hpp"
-#include "intervote/domain.hpp"
+#include "intervote/geometry/domain.hpp"
 
 namespace intervote::cgal {
 

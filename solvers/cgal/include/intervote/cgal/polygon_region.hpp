@@ -8,7 +8,7 @@
 
 #include "intervote/cgal/plane.hpp"
 #include "intervote/cgal/plane_set.hpp"
-#include "intervote/region.hpp"
+#include "intervote/region/region.hpp"
 
 namespace intervote::cgal {
 

@@ -7,7 +7,7 @@
 
 #include "intervote/cgal/plane.hpp"
 #include "intervote/cgal/plane_set.hpp"
-#include "intervote/restriction.hpp"
+#include "intervote/restriction/restriction.hpp"
 
 namespace intervote::cgal {
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "intervote/scenario.hpp"
+#include "intervote/io/scenario.hpp"
 
 namespace intervote::cgal {
 

@@ -6,8 +6,8 @@
 #include <string_view>
 #include <vector>
 
-#include "intervote/alternative.hpp"
-#include "intervote/point_selector.hpp"
+#include "intervote/pipeline/alternative.hpp"
+#include "intervote/select/point_selector.hpp"
 
 namespace intervote::nlopt {
 

@@ -7,8 +7,8 @@
 #include <string_view>
 #include <vector>
 
-#include "intervote/box.hpp"
-#include "intervote/domain.hpp"
+#include "intervote/geometry/box.hpp"
+#include "intervote/geometry/domain.hpp"
 #include "intervote/nlopt/enclosure.hpp"
 
 namespace intervote::nlopt {

@@ -3,10 +3,10 @@
 #include <optional>
 #include <span>
 
-#include "intervote/box.hpp"
+#include "intervote/geometry/box.hpp"
 #include "intervote/nlopt/witness.hpp"
 #include "intervote/random.hpp"
-#include "intervote/restriction.hpp"
+#include "intervote/restriction/restriction.hpp"
 
 namespace intervote::nlopt {
 

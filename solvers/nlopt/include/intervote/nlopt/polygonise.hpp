@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "intervote/box.hpp"
+#include "intervote/geometry/box.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
 
 namespace intervote::nlopt {

@@ -13,7 +13,7 @@
 
 #include "intervote/nlopt/enclosure.hpp"
 #include "intervote/nlopt/expression.hpp"
-#include "intervote/restriction.hpp"
+#include "intervote/restriction/restriction.hpp"
 
 namespace intervote::nlopt {
 

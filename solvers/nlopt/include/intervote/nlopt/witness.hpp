@@ -3,9 +3,9 @@
 #include <optional>
 #include <span>
 
-#include "intervote/box.hpp"
+#include "intervote/geometry/box.hpp"
 #include "intervote/random.hpp"
-#include "intervote/restriction.hpp"
+#include "intervote/restriction/restriction.hpp"
 
 namespace intervote::nlopt {
 

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "intervote/restriction/restriction.hpp"
+
+namespace intervote {
+
+// Keep a box (F = the box) or forbid one (R = the box). A component the restriction does not
+// name spans the whole domain, so a one-component box is the paper's Table 1.
+class BoxRestriction final : public Restriction {
+ public:
+  enum class Mode { keep, forbid };
+
+  BoxRestriction(std::shared_ptr<const Domain> domain, Box box, Mode mode);
+
+  // Builds from named bounds as the user writes them ([350, 10] is an arc); bounds may reach
+  // past the domain. Throws InputError naming `field`.
+  static std::shared_ptr<BoxRestriction> from_bounds(
+      std::shared_ptr<const Domain> domain,
+      const std::vector<std::pair<std::string, Interval>>& bounds, Mode mode,
+      const std::string& field = "restriction");
+
+  const Box& box() const { return box_; }
+  Mode mode() const { return mode_; }
+
+  std::string_view kind() const override { return "box"; }
+  RegionPtr apply(const RegionPtr& region) const override;
+  bool admits(const Point& x) const override;
+  Verdict classify(const Box& b) const override;
+  double clearance(const Domain& d, const Point& x) const override;
+  double violation(const Domain& d, const Point& x) const override;
+
+ private:
+  std::shared_ptr<const Domain> domain_;
+  Box box_;
+  Mode mode_;
+};
+
+}  // namespace intervote

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "intervote/pipeline/options.hpp"
+#include "intervote/io/scenario.hpp"
+
+namespace intervote::sim {
+
+// AvoidObstacle's restriction (DESIGN §6): box, the paper's heading sector × speeds from the
+// obstacle's near distance; exact, the coupled set of (speed, heading) whose move ends in the
+// obstacle's cell (a nonlinear restriction of intervote::nlopt).
+enum class RestrictionForm { box, exact };
+// What a discrete AvoidObstacle proposes: one heading (the bound of the obstacle's sector nearer
+// the current heading), or both bounds (no-indiff-2). Interval proposals are one arc either way.
+enum class AvoidProposals { one, bounds };
+
+// A method of the experiment, as data: the core's options (alternative form, indifference,
+// transform before the vote, preference, rule, point selection, ...) and what the simulator adds.
+struct Method {
+  std::string name;
+  Options options;
+  AvoidProposals avoid = AvoidProposals::one;
+  RestrictionForm restriction = RestrictionForm::box;
+};
+
+// The paper's six (no-indiff-1, no-indiff-2, product, median-before, median-after,
+// one-of-result), then exact-median-before, exact-median-after, exact-one-of-result.
+std::vector<std::string> builtin_method_names();
+// The six of the paper's Table 2, the default experiment.
+std::vector<std::string> paper_method_names();
+// A built-in method; throws InputError on `field` naming the unknown name and the known ones.
+Method method_by_name(std::string_view name, const std::string& field = "method");
+
+// Whether this build can run the method (the exact restriction needs intervote::nlopt).
+bool available(const Method& m);
+// Throws InputError("method", ...) naming the method when this build cannot run it.
+void require_available(const Method& m);
+
+// A method written in JSON (docs/simulator.md): {"name": ..., "preset": a built-in method,
+// "restriction": "box"|"exact", "avoid": "one"|"bounds", and any of the core's option keys
+// "alternatives", "indifference", "before", "split", "agenda_cap", "preference", "vote",
+// "select"}. The preset gives the starting point (the core's defaults without one); the other
+// keys override it. A string is a built-in name. Throws InputError naming the offending key.
+// `reader` reads the core's option keys: a bare one knows the core's point selectors; one with a
+// solver's registered (intervote::nlopt::add_nlopt_selectors: "consensus") knows those too.
+Method read_method(const nlohmann::json& j, const std::string& field = "method",
+                   const ScenarioReader& reader = ScenarioReader{});
+// An array of methods (objects or built-in names); names must be distinct, and a written method
+// may not take a built-in's name.
+std::vector<Method> read_methods(const nlohmann::json& j, const std::string& field = "methods",
+                                 const ScenarioReader& reader = ScenarioReader{});
+// Every field of the method, resolved, in the form read_method reads.
+nlohmann::ordered_json to_json(const Method& m);
+
+std::string_view to_string(RestrictionForm f);
+std::string_view to_string(AvoidProposals a);
+RestrictionForm parse_restriction_form(std::string_view s, const std::string& field);
+AvoidProposals parse_avoid_proposals(std::string_view s, const std::string& field);
+
+}  // namespace intervote::sim
