@@ -1,5 +1,5 @@
-// One ActionSelector::decide on the paper's agenda (DESIGN §5, §6), per method, and the bare
-// measure matrix every method has to compute. What is measured and the figures:
+// One ActionSelector::decide on the paper's agenda (docs/design.md §5, §6), per method, and the
+// bare measure matrix every method has to compute. What is measured and the figures:
 // docs/benchmarks.md.
 
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// The paper's agenda (§4, DESIGN §6) for the benchmark programs: speed [0, 3], heading [0, 360);
+// The paper's agenda (docs/design.md §6) for the benchmarks: speed [0, 3], heading [0, 360);
 // GoFast, TowardGoal, Inertia and one AvoidObstacle per perceived obstacle, drawn from a fixed
 // seed. What each AvoidObstacle forbids is the caller's choice (a box, a polygon, a predicate),
 // so every program times the same situations. Described in docs/benchmarks.md.

@@ -29,7 +29,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_experiment import (  # noqa: E402  (after the path above)
     UsageError, choose_experiment, mean_ci, open_database, save_figure, wilson)
 
-# DESIGN.md §3.7's order; other selectors follow by name.
+# docs/design.md §3.7's order; other selectors follow by name.
 SELECTOR_ORDER = ["median", "uniform", "normal-current", "closest-current", "proposer",
                   "consensus", "chebyshev"]
 

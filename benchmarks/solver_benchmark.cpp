@@ -1,4 +1,4 @@
-// Every restriction kind on the same forbidden sets (issue 3 §6): box (core), polygon
+// Every restriction kind on the same forbidden sets (docs/design.md §4): box (core), polygon
 // (intervote::cgal, Polygon_set_2 on Epeck), nonlinear (intervote::nlopt::PredicateRestriction
 // from an expression, through the core's paving) and polygonised nonlinear (the same predicate
 // through nlopt::polygonise into a cgal::PolygonRestriction).

@@ -1,4 +1,4 @@
-// The cross-path property (issue 3): random box-only scenarios decide the same through the box
+// The cross-path property: random box-only scenarios decide the same through the box
 // path (BoxRestriction) and the polygon path (the same boxes as PolygonRestriction rectangles,
 // CGAL polygon sets): the same regions point by point, the same pieces (hulls equal, exactly),
 // the same measure, and the same decision (agenda hulls, scores, winner, action).

@@ -154,7 +154,7 @@ TEST(CliExperiment, MethodsChooseTheirPointSelector) {
 
 }  // namespace
 
-TEST(CliDecide, IssueExampleToTheLetter) {
+TEST(CliDecide, BasicExampleToTheLetter) {
   const Outcome r = run("decide " + example("decide-basic.json"));
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

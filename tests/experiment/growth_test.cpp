@@ -1,6 +1,6 @@
 // The growth sweep (src/experiment/growth.cpp) on cases whose counts follow from the box
-// algebra by hand (DESIGN §3.1–3.3): closure of the set difference, peeling in component order,
-// boxes that share a point are one piece.
+// algebra by hand (docs/design.md §3.1–3.3): closure of the set difference, peeling in component
+// order, boxes that share a point are one piece.
 #include <gtest/gtest.h>
 
 #include <sstream>

@@ -160,7 +160,7 @@ TEST(experiment_plot, SelectorTableFromHandPickedRuns) {
                        "2.0 | 3.0 |"),
             std::string::npos)
       << table;
-  EXPECT_LT(table.find("`median`"), table.find("`uniform`"));  // DESIGN §3.7's order
+  EXPECT_LT(table.find("`median`"), table.find("`uniform`"));  // docs/design.md §3.7's order
   std::ifstream md(out / "selectors.md");
   std::stringstream written;
   written << md.rdbuf();

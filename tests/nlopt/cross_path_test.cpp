@@ -1,4 +1,4 @@
-// The cross-path property through the nonlinear route (issue 3): random box-only scenarios
+// The cross-path property through the nonlinear route: random box-only scenarios
 // decide the same through the box path (BoxRestriction) and the nonlinear path (the same boxes
 // written as predicate strings, PredicateRestriction, the core's paving): the same pieces (hulls
 // equal, exactly), the same measure, the same sets point by point, and the same decision

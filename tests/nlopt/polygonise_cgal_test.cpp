@@ -1,6 +1,6 @@
-// Polygonisation handed to CGAL (issue 3): a predicate over two components and its polygonised
-// twin (nlopt::polygonise -> cgal::PolygonRestriction) agree within the polygonisation's
-// tolerance, on the regions and on whole decisions.
+// Polygonisation handed to CGAL (docs/design.md §4): a predicate over two components and its
+// polygonised twin (nlopt::polygonise -> cgal::PolygonRestriction) agree within the
+// polygonisation's tolerance, on the regions and on whole decisions.
 #include <gtest/gtest.h>
 
 #include <cmath>

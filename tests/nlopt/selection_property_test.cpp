@@ -1,5 +1,5 @@
-// Every selected action satisfies every restriction (issue 3): random decisions mixing box,
-// nonlinear and (when CGAL is built) polygon restrictions, through every point selector.
+// Every selected action satisfies every restriction (docs/design.md §3.7): random decisions mixing
+// box, nonlinear and (when CGAL is built) polygon restrictions, through every point selector.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// ActionSelector, Algorithm 1 end to end (DESIGN §1, §3.3): the scenario computed by hand,
+// ActionSelector, Algorithm 1 end to end (docs/design.md §1, §3.3): a scenario computed by hand,
 // determinism, locked decisions, vetoes, the agenda cap, split policies, bad input.
 
 #include <gtest/gtest.h>
@@ -48,7 +48,8 @@ intervote::RestrictionPtr restrict_box(
   return BoxRestriction::from_bounds(d, bounds, mode);
 }
 
-// The scenario of the issue.
+// GoFast, Goal and Avoid#1 on speed x heading, Avoid#1 forbidding headings [40, 80] and keeping
+// speeds [0, 2.5]: docs/examples/decide-basic.json, whose decision is worked out by hand below.
 std::vector<Behavior> scenario() {
   return {
       {"GoFast", {alt(kMotion, {{"speed", {1, 3}}})}, {}},

@@ -1,4 +1,4 @@
-// Ballots from measures (DESIGN §3.4): smaller is better, ties within the tolerance share a
+// Ballots from measures (docs/design.md §3.4): smaller is better, ties within tolerance share a
 // group, groups keep agenda order.
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
-// Boxes, box regions and box restrictions (DESIGN §3.1–3.3): Table 1 on a one-component domain
-// through BoxRegion/BoxRestriction, n-D peeling in component order, restrictions naming only some
-// components, pieces versus cells, arcs in boxes.
+// Boxes, box regions and box restrictions (docs/design.md §3.1–3.3): Table 1 on a one-component
+// domain through BoxRegion/BoxRestriction, n-D peeling in component order, restrictions naming only
+// some components, pieces versus cells, arcs in boxes.
 
 #include <gtest/gtest.h>
 

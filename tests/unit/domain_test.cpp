@@ -1,4 +1,4 @@
-// The action space (DESIGN §2): named components, linear or circular; bad domains are errors.
+// The action space (docs/design.md §2): named components, linear or circular; bad domains throw.
 
 #include <gtest/gtest.h>
 

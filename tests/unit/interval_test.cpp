@@ -1,4 +1,4 @@
-// One-component interval algebra (DESIGN §2, §3.1): Table 1 of the paper through
+// One-component interval algebra (docs/design.md §2, §3.1): Table 1 of the paper through
 // intervote::difference, and arcs on a circular component. Every expectation is worked out by
 // hand from the semantics, not copied from the library's output.
 

@@ -1,4 +1,4 @@
-// Inverse Borda (the paper's §3.1.2 and §3.4, DESIGN §3.5): the worked examples exactly as
+// Inverse Borda (the paper's §3.1.2 and §3.4, docs/design.md §3.5): its worked examples exactly as
 // printed, and the three tie policies.
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-// Preference measures (DESIGN §3.4, the paper's §3.3): each measure computed by hand on linear
-// and circular components, combination over components, indifference, the tie tolerance.
+// Preference measures (docs/design.md §3.4, the paper's §3.3): each measure computed by hand on
+// linear and circular components, combination over components, indifference, the tie tolerance.
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-// Phase 1, propose (DESIGN §1, §5): discrete midpoints, indifference replaced by the current
-// value, the Joker's Cartesian product, and the median point of a region.
+// Phase 1, propose (docs/design.md §1, §5): discrete midpoints, indifference replaced by the
+// current value, the Joker's Cartesian product, and the median point of a region.
 
 #include <gtest/gtest.h>
 

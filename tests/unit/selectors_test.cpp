@@ -1,4 +1,4 @@
-// Point selectors (DESIGN §3.7): every selector returns a point of the exact winning region;
+// Point selectors (docs/design.md §3.7): each returns a point of the exact winning region;
 // median is repaired into non-convex regions; closest-current keeps an inside current value.
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-// Split policies and the agenda (DESIGN §3.3): pieces, boxes, whole, best-piece on a ring and on
-// a split strip; canonical agenda order; the agenda cap counting cells.
+// Split policies and the agenda (docs/design.md §3.3): pieces, boxes, whole, best-piece on a ring
+// and on a split strip; canonical agenda order; the agenda cap counting cells.
 
 #include <gtest/gtest.h>
 
@@ -40,7 +40,7 @@ intervote::RestrictionPtr restrict_box(
   return BoxRestriction::from_bounds(d, bounds, mode);
 }
 
-// The options of the scenario: hausdorff, sum, average ties, tie-break first, median.
+// The options of docs/examples/decide-basic.json: hausdorff, sum, average ties, first, median.
 Options default_options() {
   Options o;
   o.preference.measure = intervote::Measure::hausdorff;

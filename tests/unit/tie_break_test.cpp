@@ -1,5 +1,5 @@
-// Tie-break (DESIGN §3.6): first is the lowest index; random is seeded and picks among the tied
-// only.
+// Tie-break (docs/design.md §3.6): first is the lowest index; random is seeded and picks among the
+// tied only.
 
 #include <gtest/gtest.h>
 

@@ -54,9 +54,9 @@ bool cuts(const Domain& d, const Box& a, const Box& r);
 // Whether a lies inside k (keeping k changes nothing).
 bool inside(const Domain& d, const Box& a, const Box& k);
 
-// cl(a \ r), peeled in component order (DESIGN §3.2): the parts of a outside r along component
-// 1, then inside r's slab of component 1 the parts outside r along component 2, and so on.
-// Appends at most 2n boxes (a few more on circles, where a slab may have two arcs) to `out`.
+// cl(a \ r), peeled in component order (docs/design.md §3.2): the parts of a outside r along
+// component 1, then inside r's slab of component 1 the parts outside r along component 2, and so
+// on. Appends at most 2n boxes (a few more on circles, where a slab may have two arcs) to `out`.
 void subtract(const Domain& d, const Box& a, const Box& r, BoxList& out);
 // a ∩ k, appended to `out` (several boxes only when an arc meets an arc twice).
 void intersect(const Domain& d, const Box& a, const Box& k, BoxList& out);
@@ -75,8 +75,8 @@ inline Box hull(const Domain& d, const BoxList& boxes) {
   return hull(d, as_span(boxes));
 }
 
-// Canonical order of boxes (DESIGN §3.3): lower bounds lexicographically in component order,
-// then upper bounds.
+// Canonical order of boxes (docs/design.md §3.3): lower bounds lexicographically in component
+// order, then upper bounds.
 bool canonical_less(const Box& a, const Box& b);
 // Sorts boxes into canonical order, moving none when they are in it already (the usual case).
 void sort_canonical(BoxList& boxes);

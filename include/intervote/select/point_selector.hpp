@@ -40,7 +40,7 @@ struct SelectOptions {
   int budget = 1000;
 };
 
-// Turns the winning region into one action, a point inside the exact region (DESIGN §3.7).
+// Turns the winning region into one action, a point inside the exact region (docs/design.md §3.7).
 class PointSelector {
  public:
   virtual ~PointSelector() = default;

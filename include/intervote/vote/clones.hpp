@@ -14,7 +14,7 @@ namespace intervote {
 
 class Rng;
 
-// How the pieces of one split proposal take part in the vote (DESIGN §3.3: Borda rewards
+// How the pieces of one split proposal take part in the vote (docs/design.md §3.3: Borda rewards
 // clones). count: every piece is a candidate (the paper). best: a proposal's pieces compete as
 // one candidate standing, on each ballot, where its best-ranked piece stands. share: as one
 // candidate standing at the mean place of its pieces (the pieces share one candidate's place).

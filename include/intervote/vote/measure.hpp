@@ -11,7 +11,7 @@
 
 namespace intervote {
 
-// Interval distances of the paper's §3.3, each normalised to [0, 1] (DESIGN §3.4).
+// Interval distances of the paper's §3.3, each normalised to [0, 1] (docs/design.md §3.4).
 enum class Measure { hausdorff, dissemblance, median };
 // How per-component values combine over the components a behaviour is not indifferent to.
 enum class Combine { sum, max, euclidean };

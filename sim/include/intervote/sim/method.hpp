@@ -11,8 +11,8 @@
 
 namespace intervote::sim {
 
-// AvoidObstacle's restriction (DESIGN §6): box, the paper's heading sector × speeds from the
-// obstacle's near distance; exact, the coupled set of (speed, heading) whose move ends in the
+// AvoidObstacle's restriction (docs/design.md §6): box, the paper's heading sector × speeds from
+// the obstacle's near distance; exact, the coupled set of (speed, heading) whose move ends in the
 // obstacle's cell (a nonlinear restriction of intervote::nlopt).
 enum class RestrictionForm { box, exact };
 // What a discrete AvoidObstacle proposes: one heading (the bound of the obstacle's sector nearer
