@@ -20,8 +20,8 @@
 #include "intervote/pipeline/action_selector.hpp"
 #include "intervote/pipeline/alternative.hpp"
 #include "intervote/pipeline/behavior.hpp"
-#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/random.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 
 namespace intervote::bench {
 
@@ -160,9 +160,10 @@ inline void time_decisions(benchmark::State& state, const ActionSelector& select
                            const std::vector<Situation>& sits) {
   std::size_t i = 0;
   std::uint64_t seed = 0;
+  Workspace workspace;  // as a loop of decisions on one thread keeps it
   for (auto _ : state) {
     const Situation& s = sits[i];
-    Decision d = selector.decide(s.behaviors, s.current, seed++);
+    Decision d = selector.decide(s.behaviors, s.current, seed++, workspace);
     benchmark::DoNotOptimize(d);
     i = i + 1 == sits.size() ? 0 : i + 1;
   }

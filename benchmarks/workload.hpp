@@ -16,10 +16,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "intervote/pipeline/behavior.hpp"
-#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/error.hpp"
 #include "intervote/io/scenario.hpp"
+#include "intervote/pipeline/behavior.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 
 namespace intervote::bench {
 
@@ -69,12 +69,12 @@ inline nlohmann::json behavior_json(const Domain& d, const Behavior& b) {
   j["propose"] = std::move(propose);
   nlohmann::json restrict = nlohmann::json::array();
   for (const RestrictionPtr& r : b.restrictions) {
-    const auto* box = dynamic_cast<const BoxRestriction*>(r.get());
+    const BoxForm* box = r->as_box();
     if (!box)
       throw InputError("restrict", "the workload records box restrictions only, not '" +
                                        std::string(r->kind()) + "'");
-    const char* mode = box->mode() == BoxRestriction::Mode::keep ? "keep" : "forbid";
-    restrict.push_back({{mode, {{"box", bounds_json(d, box->box(), nullptr)}}}});
+    const char* mode = box->mode == RestrictionMode::keep ? "keep" : "forbid";
+    restrict.push_back({{mode, {{"box", bounds_json(d, box->box, nullptr)}}}});
   }
   if (!restrict.empty()) j["restrict"] = std::move(restrict);
   return j;
@@ -125,8 +125,8 @@ inline Workload read_workload(const std::string& path) {
       // One domain object for all, so the selectors of one method serve every decision.
       for (Behavior& b : d.behaviors)
         for (RestrictionPtr& rp : b.restrictions)
-          if (const auto* box = dynamic_cast<const BoxRestriction*>(rp.get()))
-            rp = std::make_shared<BoxRestriction>(w.domain, box->box(), box->mode());
+          if (const BoxForm* box = rp->as_box())
+            rp = std::make_shared<BoxRestriction>(w.domain, box->box, box->mode);
       d.agenda = r.at("agenda").get<std::size_t>();
       d.action = point(r.at("action"));
       out.push_back(std::move(d));

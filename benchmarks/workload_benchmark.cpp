@@ -16,11 +16,11 @@
 #include "allocation_counter.hpp"
 #include "intervote/pipeline/action_selector.hpp"
 #include "intervote/pipeline/decision_stages.hpp"
-#include "intervote/vote/measure.hpp"
 #include "intervote/pipeline/options.hpp"
-#include "intervote/select/point_selector.hpp"
 #include "intervote/pipeline/propose.hpp"
 #include "intervote/random.hpp"
+#include "intervote/select/point_selector.hpp"
+#include "intervote/vote/measure.hpp"
 #include "intervote/vote/voting_rule.hpp"
 #include "measure_matrix.hpp"
 #include "workload.hpp"
@@ -64,10 +64,11 @@ void bm_decide(benchmark::State& state, const std::string& method) {
     agenda += static_cast<double>(r.agenda);
   state.counters["agenda"] = agenda / static_cast<double>(ds.size());
   std::size_t i = 0;
+  iv::Workspace workspace;  // as a loop of decisions on one thread keeps it
   const AllocationCount allocations;
   for (auto _ : state) {
     const RecordedDecision& r = ds[i];
-    iv::Decision d = selector.decide(r.behaviors, r.current, r.seed);
+    iv::Decision d = selector.decide(r.behaviors, r.current, r.seed, workspace);
     benchmark::DoNotOptimize(d);
     i = i + 1 == ds.size() ? 0 : i + 1;
   }
@@ -106,6 +107,8 @@ void bm_stage(benchmark::State& state, const std::string& method, Stage stage) {
     std::vector<iv::Ballot> ballots;
     iv::CloneVote vote;
   };
+  iv::SummaryBuffers summary;
+  std::vector<std::size_t> group_of;
   std::vector<Work> work;
   for (const RecordedDecision& r : decisions(method)) {
     Work w;
@@ -113,10 +116,11 @@ void bm_stage(benchmark::State& state, const std::string& method, Stage stage) {
     w.proposed = iv::propose(dom, r.behaviors, o.alternatives, o.indifference, r.current);
     iv::restrict_candidates(domain, w.proposed.candidates, r.behaviors, o.agenda_cap, w.restricted,
                             w.vetoes);
-    w.agenda = iv::summarise(domain, o, w.proposed, w.restricted, r.behaviors);
+    w.agenda = iv::summarise(domain, o, w.proposed, w.restricted, r.behaviors, summary);
     iv::elicit(dom, o.preference, w.proposed, w.agenda, w.measures, w.ballots);
     iv::Rng rng(r.seed);
-    w.vote = iv::aggregate(*rule, o.vote, w.agenda, r.behaviors.size(), w.ballots, w.measures, rng);
+    w.vote = iv::aggregate(*rule, o.vote, w.agenda, r.behaviors.size(), w.ballots, w.measures,
+                           group_of, rng);
     if (stage == Stage::select && !w.vote.winner) continue;  // a locked decision selects nothing
     work.push_back(std::move(w));
   }
@@ -141,11 +145,11 @@ void bm_stage(benchmark::State& state, const std::string& method, Stage stage) {
       case Stage::restrict:
         iv::restrict_candidates(domain, w.proposed.candidates, r.behaviors, o.agenda_cap,
                                 w.restricted, w.vetoes);
-        benchmark::DoNotOptimize(w.restricted.boxes.data());
+        benchmark::DoNotOptimize(w.restricted.candidates.data());
         break;
       case Stage::summarise: {
         std::vector<iv::AgendaItem> agenda =
-            iv::summarise(domain, o, w.proposed, w.restricted, r.behaviors);
+            iv::summarise(domain, o, w.proposed, w.restricted, r.behaviors, summary);
         benchmark::DoNotOptimize(agenda);
         break;
       }
@@ -155,17 +159,18 @@ void bm_stage(benchmark::State& state, const std::string& method, Stage stage) {
         break;
       case Stage::aggregate: {
         iv::Rng rng(r.seed);
-        iv::CloneVote v =
-            iv::aggregate(*rule, o.vote, w.agenda, r.behaviors.size(), w.ballots, w.measures, rng);
+        iv::CloneVote v = iv::aggregate(*rule, o.vote, w.agenda, r.behaviors.size(), w.ballots,
+                                        w.measures, group_of, rng);
         benchmark::DoNotOptimize(v);
         break;
       }
       case Stage::select: {
         iv::Rng rng(r.seed);
         std::size_t winner = *w.vote.winner;
+        const iv::Selection selection{*selector,   *rule,     o.vote.tiebreak, w.proposed,
+                                      r.behaviors, r.current, o.preference};
         std::optional<iv::Point> a =
-            iv::select_action(*selector, *rule, o.vote.tiebreak, w.proposed, r.behaviors, r.current,
-                              o.preference, w.agenda, w.vote.scores, winner, rng);
+            iv::select_action(selection, w.agenda, w.vote.scores, winner, rng);
         benchmark::DoNotOptimize(a);
         break;
       }

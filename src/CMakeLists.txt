@@ -15,13 +15,15 @@ add_library(intervote_core
   pipeline/decision_stages.cpp
   pipeline/options.cpp
   pipeline/propose.cpp
+  pipeline/workspace.cpp
   random.cpp
   region/box_region.cpp
   region/connected.cpp
+  region/median.cpp
   region/paved_region.cpp
   restriction/box_restriction.cpp
+  restriction/distances.cpp
   restriction/feasible.cpp
-  restriction/restriction.cpp
   select/chebyshev.cpp
   select/closest_current.cpp
   select/fallback.cpp

@@ -132,7 +132,7 @@ StepRecord Episode::step() {
   rec.decision_seed = stream_seed(seed_, kDecision, steps_);
 
   const auto t0 = std::chrono::steady_clock::now();
-  const Decision d = selector_.decide(behaviors_, current, rec.decision_seed);
+  const Decision d = selector_.decide(behaviors_, current, rec.decision_seed, workspace_);
   const auto t1 = std::chrono::steady_clock::now();
   rec.decision_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
   rec.agenda = d.agenda.size();

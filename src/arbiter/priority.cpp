@@ -1,8 +1,8 @@
 #include <algorithm>
 
 #include "intervote/arbiter/arbiters.hpp"
+#include "intervote/region/median.hpp"
 #include "intervote/restriction/feasible.hpp"
-#include "intervote/pipeline/propose.hpp"
 
 namespace intervote {
 

@@ -117,6 +117,26 @@ void for_each_grid_point(const Domain& d, const Box& b, int n,
   }
 }
 
+bool contains(const Domain& d, std::span<const Box> boxes, const Point& x) {
+  for (const Box& b : boxes)
+    if (contains(d, b, x)) return true;
+  return false;
+}
+
+std::size_t nearest_box(const Domain& d, std::span<const Box> boxes, const Point& x) {
+  // Distances first: only the nearest point is made.
+  std::size_t best = 0;
+  double best_d = 0;
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const double dist = normalized_distance(d, boxes[i], x);
+    if (i == 0 || dist < best_d) {
+      best = i;
+      best_d = dist;
+    }
+  }
+  return best;
+}
+
 double normalized_distance(const Domain& d, const Point& a, const Point& b) {
   double s = 0;
   for (std::size_t i = 0; i < d.size(); ++i) {

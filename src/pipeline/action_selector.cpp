@@ -5,11 +5,11 @@
 #include <limits>
 
 #include "intervote/arbiter/arbiter.hpp"
-#include "intervote/pipeline/decision_stages.hpp"
 #include "intervote/error.hpp"
-#include "intervote/select/fallback.hpp"
+#include "intervote/pipeline/decision_stages.hpp"
 #include "intervote/pipeline/propose.hpp"
 #include "intervote/random.hpp"
+#include "intervote/select/fallback.hpp"
 
 namespace intervote {
 
@@ -67,6 +67,13 @@ void check_input(const Domain& d, const std::vector<Behavior>& behaviors,
 
 Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
                                 const std::optional<Point>& current, std::uint64_t seed) const {
+  Workspace ws;
+  return decide(behaviors, current, seed, ws);
+}
+
+Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
+                                const std::optional<Point>& current, std::uint64_t seed,
+                                Workspace& ws) const {
   const Domain& d = *domain_;
   check_input(d, behaviors, current);
   Rng rng(seed);
@@ -76,56 +83,37 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
     return out;
   }
 
-  // Per-thread buffers of the phases, kept from decision to decision: once grown to the
-  // largest decision, a decision allocates only its result on the box path. A decision made
-  // while another runs on the thread (a selector that decides) gets buffers of its own.
-  struct Scratch {
-    Proposals proposed;
-    ProposalBuffers buffers;
-    Restricted restricted;
-  };
-  thread_local Scratch shared;
-  thread_local bool shared_in_use = false;
-  std::optional<Scratch> own;
-  Scratch& scratch = shared_in_use ? own.emplace() : shared;
-  // On every exit: the scratch holds no region past the decision, and keeps no more than a
-  // large paper-sized decision needs (a huge one's buffers are given back).
-  struct Release {
-    Scratch& s;
-    bool owner;
+  if (ws.busy_)
+    throw Error(
+        "ActionSelector::decide: the workspace is in use by another decision (give each "
+        "decision in progress its own)");
+  ws.busy_ = true;
+  struct Release {  // on every exit: no region held past the decision, huge buffers given back
+    Workspace& ws;
     ~Release() {
-      constexpr std::size_t kKeep = 1024;  // candidates, boxes of one candidate
-      Restricted& r = s.restricted;
-      r.regions.clear();
-      if (r.boxes.size() > kKeep) r.boxes = {};
-      for (BoxList& l : r.boxes)
-        if (l.capacity() > kKeep) l = BoxList{};
-      if (r.spare.capacity() > kKeep) r.spare = BoxList{};
-      if (s.proposed.candidates.capacity() > kKeep) s.proposed = Proposals{};
-      if (owner) shared_in_use = false;
+      ws.release();
+      ws.busy_ = false;
     }
-  } release{scratch, !shared_in_use};
-  shared_in_use = true;
-  Proposals& proposed = scratch.proposed;
+  } release{ws};
+  Proposals& proposed = ws.proposed;
   // 1. propose
   const std::size_t cap = options_.agenda_cap;
   propose_into(d, behaviors, options_.alternatives, options_.indifference, current, cap, proposed,
-               scratch.buffers);
+               ws.proposal_buffers);
   if (proposed.candidates.size() > cap)
     throw LimitError("agenda cap of " + std::to_string(cap) + " exceeded: " +
                      std::to_string(proposed.candidates.size()) + " alternatives proposed");
   // 2. restrict
-  Restricted& restricted = scratch.restricted;
-  restrict_candidates(domain_, proposed.candidates, behaviors, cap, restricted, out.vetoes);
+  restrict_candidates(domain_, proposed.candidates, behaviors, cap, ws.restricted, out.vetoes);
   // 3. summarise
-  out.agenda = summarise(domain_, options_, proposed, restricted, behaviors);
+  out.agenda = summarise(domain_, options_, proposed, ws.restricted, behaviors, ws.summary);
   for (const AgendaItem& item : out.agenda)
     out.undecided += item.region->undecided();
   // 4. elicit
   elicit(d, options_.preference, proposed, out.agenda, out.measures, out.ballots);
   // 5. aggregate
   CloneVote vote = aggregate(*rule_, options_.vote, out.agenda, behaviors.size(), out.ballots,
-                             out.measures, rng);
+                             out.measures, ws.group_of, rng);
   out.scores = std::move(vote.scores);
   out.winner = vote.winner;
   if (!out.winner) {  // empty agenda: a locked decision, or the fallback's point
@@ -136,9 +124,9 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
     return out;
   }
   // 6. select
-  out.action =
-      select_action(*selector_, *rule_, options_.vote.tiebreak, proposed, behaviors, current,
-                    options_.preference, out.agenda, out.scores, *out.winner, rng);
+  const Selection selection{*selector_, *rule_,  options_.vote.tiebreak, proposed,
+                            behaviors,  current, options_.preference};
+  out.action = select_action(selection, out.agenda, out.scores, *out.winner, rng);
   return out;
 }
 

@@ -2,31 +2,25 @@
 
 #include <algorithm>
 #include <limits>
+#include <numeric>
 #include <span>
 #include <string>
 
-#include "intervote/region/box_region.hpp"
-#include "intervote/restriction/box_restriction.hpp"
-#include "intervote/region/connected.hpp"
 #include "intervote/detail/small_vector.hpp"
+
 #include "intervote/error.hpp"
-#include "intervote/vote/measure.hpp"
-#include "intervote/select/point_selector.hpp"
+#include "intervote/region/box_region.hpp"
+#include "intervote/region/connected.hpp"
+#include "intervote/region/median.hpp"
 #include "intervote/restriction/restriction.hpp"
+#include "intervote/select/point_selector.hpp"
+#include "intervote/vote/measure.hpp"
 #include "intervote/vote/tie_break.hpp"
 #include "intervote/vote/voting_rule.hpp"
 
 namespace intervote {
 
 namespace {
-
-// Whether every restriction is a box: then candidates stay lists of boxes (the box path).
-bool boxes_only(const std::vector<Behavior>& behaviors) {
-  for (const Behavior& b : behaviors)
-    for (const RestrictionPtr& r : b.restrictions)
-      if (!dynamic_cast<const BoxRestriction*>(r.get())) return false;
-  return true;
-}
 
 [[noreturn]] void cells_over_cap(std::size_t cap, std::size_t held, std::size_t b, std::size_t r) {
   throw LimitError("agenda cap of " + std::to_string(cap) + " exceeded: " + std::to_string(held) +
@@ -39,262 +33,214 @@ bool boxes_only(const std::vector<Behavior>& behaviors) {
                    std::to_string(cap) + " agenda alternatives");
 }
 
+// cl(c ∩ F) for one candidate: while c is a union of boxes and the restriction has a box form,
+// the box algebra cuts the list in place (what BoxRegion::keep and forbid compute); otherwise
+// the restriction applies itself to c's region, made from the boxes the first time.
+void restrict_one(const std::shared_ptr<const Domain>& domain, const Restriction& r,
+                  RestrictedCandidate& c, BoxList& spare) {
+  if (!c.region) {
+    if (const BoxForm* form = r.as_box()) {
+      const std::span<const Box> boxes = as_span(c.boxes);
+      const bool changed = form->mode == RestrictionMode::keep
+                               ? keep_boxes(*domain, boxes, form->box, spare)
+                               : forbid_boxes(*domain, boxes, form->box, spare);
+      if (changed) c.boxes.assign(spare.begin(), spare.end());
+      return;
+    }
+    c.region = std::make_shared<BoxRegion>(domain, c.boxes);
+  }
+  c.region = r.apply(c.region);
+}
+
 }  // namespace
 
 void restrict_candidates(const std::shared_ptr<const Domain>& domain,
                          const std::vector<Candidate>& candidates,
                          const std::vector<Behavior>& behaviors, std::size_t cap, Restricted& out,
                          std::vector<Veto>& vetoes) {
-  const Domain& d = *domain;
   std::size_t restrictions = 0;
   for (const Behavior& b : behaviors)
     restrictions += b.restrictions.size();
   vetoes.clear();
   vetoes.reserve(restrictions);
   out.size = candidates.size();
-  out.box_path = boxes_only(behaviors);
-  out.regions.clear();
-  if (out.box_path) {
-    if (out.boxes.size() < out.size) out.boxes.resize(out.size);
-    for (std::size_t j = 0; j < out.size; ++j) {
-      out.boxes[j].clear();
-      out.boxes[j].push_back(candidates[j].box);
-    }
-  } else {
-    out.regions.reserve(out.size);
-    for (const Candidate& c : candidates)
-      out.regions.push_back(std::make_shared<BoxRegion>(domain, c.box));
+  if (out.candidates.size() < out.size) out.candidates.resize(out.size);
+  for (std::size_t j = 0; j < out.size; ++j) {
+    RestrictedCandidate& c = out.candidates[j];
+    c.region.reset();
+    c.boxes.clear();
+    c.boxes.push_back(candidates[j].box);
   }
   for (std::size_t b = 0; b < behaviors.size(); ++b) {
     for (std::size_t r = 0; r < behaviors[b].restrictions.size(); ++r) {
       const Restriction& restriction = *behaviors[b].restrictions[r];
       Veto veto{b, r, 0};
       std::size_t held = 0;
-      if (out.box_path) {
-        // What BoxRegion::keep / forbid do, on the lists.
-        const auto& box = static_cast<const BoxRestriction&>(restriction);
-        const bool keep = box.mode() == BoxRestriction::Mode::keep;
-        for (std::size_t j = 0; j < out.size; ++j) {
-          BoxList& list = out.boxes[j];
-          if (list.empty()) continue;
-          if (keep ? keep_boxes(d, as_span(list), box.box(), out.spare)
-                   : forbid_boxes(d, as_span(list), box.box(), out.spare)) {
-            list.assign(out.spare.begin(), out.spare.end());
-            if (list.empty()) ++veto.removed;
-          }
-          held += list.size();
-        }
-      } else {
-        for (RegionPtr& region : out.regions) {
-          if (region->empty()) continue;
-          region = restriction.apply(region);
-          if (region->empty()) ++veto.removed;
-          held += region->size();
-        }
+      for (std::size_t j = 0; j < out.size; ++j) {
+        RestrictedCandidate& c = out.candidates[j];
+        if (c.empty()) continue;
+        restrict_one(domain, restriction, c, out.spare);
+        if (c.empty()) ++veto.removed;
+        held += c.cells();
       }
       if (held > cap) cells_over_cap(cap, held, b, r);
       vetoes.push_back(veto);
     }
   }
-  if (out.box_path)
-    for (std::size_t j = 0; j < out.size; ++j)
-      sort_canonical(out.boxes[j]);
+  for (std::size_t j = 0; j < out.size; ++j)
+    if (!out.candidates[j].region) sort_canonical(out.candidates[j].boxes);
 }
 
 namespace {
 
-// Per-thread buffers of the box path's summary, kept from decision to decision.
-struct SummaryScratch {
-  boost::container::small_vector<std::size_t, 16> label;
-  BoxList group;
-  Point median;
-};
-
-// The agenda entry for the boxes of one part of candidate c (a region made once, as the result
-// needs it): the part itself, or with `before` median its median point (the hull's midpoint,
-// repaired into the part: median_point on the region this part would be).
-void add_box_entry(const std::shared_ptr<const Domain>& domain, const Options& o,
-                   const Candidate& c, std::span<const Box> part, SummaryScratch& s,
-                   std::vector<AgendaItem>& agenda) {
-  const Domain& d = *domain;
-  RegionPtr region;
-  if (o.before == BeforeVote::median) {
-    const Box h = hull(d, part);
-    s.median.resize(d.size());
-    for (std::size_t i = 0; i < d.size(); ++i)
-      s.median[i] = midpoint(d[i], h[i]);
-    std::size_t at = part.size();  // a box holding the midpoint, else the nearest box
-    for (std::size_t k = 0; k < part.size() && at == part.size(); ++k)
-      if (contains(d, part[k], s.median)) at = k;
-    Box point(d.size());
-    if (at < part.size()) {
-      for (std::size_t i = 0; i < d.size(); ++i)
-        point[i] = {s.median[i], s.median[i]};
-    } else {
-      double best_d = 0;
-      for (std::size_t k = 0; k < part.size(); ++k) {
-        const double dist = normalized_distance(d, part[k], s.median);
-        if (k == 0 || dist < best_d) {
-          at = k;
-          best_d = dist;
-        }
-      }
-      for (std::size_t i = 0; i < d.size(); ++i) {
-        const double v = nearest(d[i], part[at][i], s.median[i]);
-        point[i] = {v, v};
-      }
+// The parts of candidate c under the split policy, into s.parts: a region's pieces, cells or the
+// region itself; for a candidate still made of boxes, the same as runs of its boxes (connected
+// groups in order of their first box), without building a region.
+void split_parts(const Domain& d, SplitPolicy split, const RestrictedCandidate& c,
+                 SummaryBuffers& s) {
+  s.parts.clear();
+  if (c.region) {
+    if (split == SplitPolicy::whole) {
+      s.parts.push_back({c.region, {}});
+      return;
     }
-    region = std::make_shared<BoxRegion>(domain, std::move(point));
-  } else {
-    region = std::make_shared<BoxRegion>(domain, part);
+    const RegionList parts = split == SplitPolicy::boxes ? c.region->cells() : c.region->pieces();
+    for (const RegionPtr& p : parts)
+      s.parts.push_back({p, {}});
+    return;
   }
-  Box h = region->hull();
-  agenda.push_back({c.behavior, c.proposal, 0, std::move(region), std::move(h)});
-  if (agenda.size() > o.agenda_cap) entries_over_cap(o.agenda_cap);
+  const std::span<const Box> all = as_span(c.boxes);
+  if (split == SplitPolicy::boxes) {
+    for (std::size_t k = 0; k < all.size(); ++k)
+      s.parts.push_back({nullptr, all.subspan(k, 1)});
+    return;
+  }
+  const std::size_t groups =
+      split == SplitPolicy::whole
+          ? 1
+          : label_connected(
+                all.size(),
+                [&](std::size_t i, std::size_t j) { return intersects(d, all[i], all[j]); },
+                s.label);
+  if (groups == 1) {
+    s.parts.push_back({nullptr, all});
+    return;
+  }
+  s.grouped.clear();
+  s.starts.clear();
+  for (std::size_t g = 0; g < groups; ++g) {
+    s.starts.push_back(s.grouped.size());
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (s.label[i] == g) s.grouped.push_back(all[i]);
+  }
+  s.starts.push_back(s.grouped.size());
+  for (std::size_t g = 0; g < groups; ++g)
+    s.parts.push_back({nullptr, std::span<const Box>(s.grouped.data() + s.starts[g],
+                                                     s.starts[g + 1] - s.starts[g])});
 }
 
-// The box path's summary of one candidate's boxes (canonical order) under the split policy.
-void summarise_boxes(const std::shared_ptr<const Domain>& domain, const Options& o,
-                     const Proposals& proposed, const Candidate& c, const BoxList& boxes,
-                     SummaryScratch& s, std::vector<AgendaItem>& agenda) {
-  const Domain& d = *domain;
-  switch (o.split) {
-    case SplitPolicy::whole:
-      add_box_entry(domain, o, c, as_span(boxes), s, agenda);
-      return;
-    case SplitPolicy::boxes:
-      for (const Box& b : boxes)
-        add_box_entry(domain, o, c, std::span<const Box>(&b, 1), s, agenda);
-      return;
-    case SplitPolicy::pieces:
-    case SplitPolicy::best_piece:
-      break;
+Box part_hull(const Domain& d, const Part& p) {
+  return p.region ? p.region->hull() : hull(d, p.boxes);
+}
+
+// best-piece: the parts in canonical order of their hulls (as Region::pieces gives them), then
+// the first whose measure is below the best so far and not tied with it.
+std::size_t best_part(const Domain& d, const PreferenceOptions& pref,
+                      const std::vector<Alternative>& preferred, SummaryBuffers& s) {
+  s.hulls.clear();
+  s.order.clear();
+  for (std::size_t k = 0; k < s.parts.size(); ++k) {
+    s.hulls.push_back(part_hull(d, s.parts[k]));
+    s.order.push_back(k);
   }
-  const std::size_t groups = label_connected(
-      boxes.size(), [&](std::size_t i, std::size_t j) { return intersects(d, boxes[i], boxes[j]); },
-      s.label);
-  auto gather = [&](std::size_t g) {
-    s.group.clear();
-    for (std::size_t i = 0; i < boxes.size(); ++i)
-      if (s.label[i] == g) s.group.push_back(boxes[i]);
-  };
-  if (groups == 1) {
-    add_box_entry(domain, o, c, as_span(boxes), s, agenda);
-    return;
-  }
-  if (o.split == SplitPolicy::pieces) {
-    for (std::size_t g = 0; g < groups; ++g) {
-      gather(g);
-      add_box_entry(domain, o, c, as_span(s.group), s, agenda);
-    }
-    return;
-  }
-  // best-piece: the pieces in canonical order of their hulls (as Region::pieces gives them),
-  // then the first whose measure is below the best so far and not tied with it.
-  boost::container::small_vector<std::pair<Box, std::size_t>, 8> hulls;
-  for (std::size_t g = 0; g < groups; ++g) {
-    gather(g);
-    hulls.emplace_back(hull(d, as_span(s.group)), g);
-  }
-  std::sort(hulls.begin(), hulls.end(), [](const auto& x, const auto& y) {
-    if (canonical_less(x.first, y.first)) return true;
-    if (canonical_less(y.first, x.first)) return false;
-    return x.second < y.second;
+  std::sort(s.order.begin(), s.order.end(), [&](std::size_t x, std::size_t y) {
+    if (canonical_less(s.hulls[x], s.hulls[y])) return true;
+    if (canonical_less(s.hulls[y], s.hulls[x])) return false;
+    return x < y;
   });
-  std::size_t best = 0;
+  std::size_t best = s.order.front();
   double best_m = 0;
-  for (std::size_t k = 0; k < hulls.size(); ++k) {
-    const double m =
-        preference_measure(d, o.preference, proposed.preferred[c.behavior], hulls[k].first);
+  for (std::size_t k = 0; k < s.order.size(); ++k) {
+    const double m = preference_measure(d, pref, preferred, s.hulls[s.order[k]]);
     if (k == 0 || (m < best_m && !tie(m, best_m))) {
-      best = k;
+      best = s.order[k];
       best_m = m;
     }
   }
-  gather(hulls[best].second);
-  add_box_entry(domain, o, c, as_span(s.group), s, agenda);
+  return best;
+}
+
+// The agenda entry for one part of candidate c: the part itself, or with `before` median its
+// median point. A part with no point found (an undecided paved piece) stays as it is, counted in
+// Decision::undecided; it has no median to stand for it.
+void add_entry(const std::shared_ptr<const Domain>& domain, const Options& o, const Candidate& c,
+               const Part& part, SummaryBuffers& s) {
+  const Domain& d = *domain;
+  RegionPtr region;
+  if (o.before == BeforeVote::median) {
+    bool found = false;
+    if (part.region) {
+      if (std::optional<Point> m = median_point(*part.region)) {
+        s.point = std::move(*m);
+        found = true;
+      }
+    } else {
+      found = median_point(d, part.boxes, hull(d, part.boxes), s.point);
+    }
+    if (found) {
+      Box point(d.size());
+      for (std::size_t i = 0; i < d.size(); ++i)
+        point[i] = {s.point[i], s.point[i]};
+      region = std::make_shared<BoxRegion>(domain, std::move(point));
+    }
+  }
+  if (!region) region = part.region ? part.region : std::make_shared<BoxRegion>(domain, part.boxes);
+  Box h = region->hull();
+  s.entries.push_back({c.behavior, c.proposal, 0, std::move(region), std::move(h)});
+  if (s.entries.size() > o.agenda_cap) entries_over_cap(o.agenda_cap);
 }
 
 }  // namespace
 
 std::vector<AgendaItem> summarise(const std::shared_ptr<const Domain>& domain, const Options& o,
                                   const Proposals& proposed, const Restricted& restricted,
-                                  const std::vector<Behavior>& behaviors) {
+                                  const std::vector<Behavior>& behaviors, SummaryBuffers& s) {
   const Domain& d = *domain;
-  const std::size_t cap = o.agenda_cap;
-  std::vector<AgendaItem> agenda;
-  std::size_t most = 0;  // pieces and cells are at most the boxes (cells) of each candidate
+  s.entries.clear();
   for (std::size_t j = 0; j < restricted.size; ++j) {
-    const std::size_t cells =
-        restricted.box_path ? restricted.boxes[j].size() : restricted.regions[j]->size();
-    const bool single = o.split == SplitPolicy::whole || o.split == SplitPolicy::best_piece;
-    most += single ? (cells > 0) : cells;
-  }
-  agenda.reserve(std::min(most, cap + 1));
-  if (restricted.box_path) {
-    thread_local SummaryScratch scratch;
-    for (std::size_t j = 0; j < restricted.size; ++j)
-      if (!restricted.boxes[j].empty())
-        summarise_boxes(domain, o, proposed, proposed.candidates[j], restricted.boxes[j], scratch,
-                        agenda);
-  }
-  for (std::size_t j = 0; j < restricted.regions.size(); ++j) {
-    const RegionPtr& region = restricted.regions[j];
-    if (region->empty()) continue;
+    const RestrictedCandidate& rc = restricted.candidates[j];
+    if (rc.empty()) continue;
     const Candidate& c = proposed.candidates[j];
-    RegionList parts;
-    switch (o.split) {
-      case SplitPolicy::pieces:
-        parts = region->pieces();
-        break;
-      case SplitPolicy::boxes:
-        parts = region->cells();
-        break;
-      case SplitPolicy::whole:
-        parts = {region};
-        break;
-      case SplitPolicy::best_piece: {
-        parts = region->pieces();
-        std::size_t best = 0;
-        double best_m = 0;
-        for (std::size_t k = 0; k < parts.size(); ++k) {
-          const double m =
-              preference_measure(d, o.preference, proposed.preferred[c.behavior], parts[k]->hull());
-          if (k == 0 || (m < best_m && !tie(m, best_m))) {
-            best = k;
-            best_m = m;
-          }
-        }
-        parts = {parts[best]};
-        break;
-      }
+    split_parts(d, o.split, rc, s);
+    if (o.split == SplitPolicy::best_piece && s.parts.size() > 1) {
+      const std::size_t best = best_part(d, o.preference, proposed.preferred[c.behavior], s);
+      add_entry(domain, o, c, s.parts[best], s);
+    } else {
+      for (const Part& part : s.parts)
+        add_entry(domain, o, c, part, s);
     }
-    for (RegionPtr& part : parts) {
-      // A piece with no point found (an undecided paved piece) stays as it is, counted in
-      // Decision::undecided; it has no median to stand for it.
-      if (o.before == BeforeVote::median)
-        if (const std::optional<Point> m = median_point(*part)) {
-          Box point(d.size());
-          for (std::size_t i = 0; i < d.size(); ++i)
-            point[i] = {(*m)[i], (*m)[i]};
-          part = std::make_shared<BoxRegion>(domain, std::move(point));
-        }
-      agenda.push_back({c.behavior, c.proposal, 0, part, part->hull()});
-      if (agenda.size() > cap) entries_over_cap(cap);
-    }
+    s.parts.clear();
   }
-  // Canonical order: proposing behaviour, then hull lower bounds (DESIGN §3.3), then proposal,
-  // then the order of entry (held in `piece` meanwhile): a total order, so std::sort is stable
-  // here and needs no buffer.
-  for (std::size_t i = 0; i < agenda.size(); ++i)
-    agenda[i].piece = i;
-  std::sort(agenda.begin(), agenda.end(), [](const AgendaItem& a, const AgendaItem& b) {
+  // Canonical order: proposing behaviour, then hull lower bounds (docs/design.md §3.3), then
+  // proposal, then the order of entry: a total order, so an unstable sort of the entries'
+  // indices gives it without a buffer.
+  const std::size_t n = s.entries.size();
+  s.order.resize(n);
+  std::iota(s.order.begin(), s.order.end(), std::size_t{0});
+  std::sort(s.order.begin(), s.order.end(), [&](std::size_t x, std::size_t y) {
+    const AgendaItem& a = s.entries[x];
+    const AgendaItem& b = s.entries[y];
     if (a.behavior != b.behavior) return a.behavior < b.behavior;
     if (canonical_less(a.hull, b.hull)) return true;
     if (canonical_less(b.hull, a.hull)) return false;
     if (a.proposal != b.proposal) return a.proposal < b.proposal;
-    return a.piece < b.piece;
+    return x < y;
   });
+  std::vector<AgendaItem> agenda;
+  agenda.reserve(n);
+  for (std::size_t i : s.order)
+    agenda.push_back(std::move(s.entries[i]));
+  s.entries.clear();
   // Pieces so far per (behaviour, proposal), flat: first[b] is behaviour b's first proposal.
   boost::container::small_vector<std::size_t, 64> first(behaviors.size() + 1, 0);
   for (std::size_t b = 0; b < behaviors.size(); ++b)
@@ -330,11 +276,11 @@ void elicit(const Domain& d, const PreferenceOptions& pref, const Proposals& pro
 CloneVote aggregate(const VotingRule& rule, const VoteOptions& vote,
                     const std::vector<AgendaItem>& agenda, std::size_t behaviors,
                     const std::vector<Ballot>& ballots,
-                    const std::vector<std::vector<double>>& measures, Rng& rng) {
+                    const std::vector<std::vector<double>>& measures,
+                    std::vector<std::size_t>& group_of, Rng& rng) {
   // Proposals, for the clone policy: the pieces of one (behaviour, proposal) form one group.
   // (Pieces of one proposal need not be adjacent: the agenda orders a behaviour's pieces by hull.)
   const std::size_t n = agenda.size();
-  thread_local std::vector<std::size_t> group_of;  // kept from decision to decision
   group_of.resize(n);
   // Group ids per (behaviour, proposal), flat: first[b] is behaviour b's first proposal.
   boost::container::small_vector<std::size_t, 64> first(behaviors + 1, 0);
@@ -352,27 +298,23 @@ CloneVote aggregate(const VotingRule& rule, const VoteOptions& vote,
   return vote_with_clones(rule, vote.clones, ballots, measures, group_of, vote.tiebreak, rng);
 }
 
-std::optional<Point> select_action(const PointSelector& selector, const VotingRule& rule,
-                                   TieBreak tiebreak, const Proposals& proposed,
-                                   const std::vector<Behavior>& behaviors,
-                                   const std::optional<Point>& current,
-                                   const PreferenceOptions& pref,
-                                   const std::vector<AgendaItem>& agenda,
+std::optional<Point> select_action(const Selection& s, const std::vector<AgendaItem>& agenda,
                                    const std::vector<double>& scores, std::size_t& winner,
                                    Rng& rng) {
   const std::size_t first = winner;
   std::vector<double> left;  // the scores still in the running, made on the first retry
-  const double out_of_running = rule.lower_wins() ? std::numeric_limits<double>::infinity()
-                                                  : -std::numeric_limits<double>::infinity();
+  const bool lower_wins = s.rule.lower_wins();
+  const double out_of_running = lower_wins ? std::numeric_limits<double>::infinity()
+                                           : -std::numeric_limits<double>::infinity();
   for (std::size_t tried = 1;; ++tried) {
     const AgendaItem& w = agenda[winner];
-    const SelectionContext ctx{*w.region, w.hull, w.behavior, proposed.preferred,
-                               current,   pref,   behaviors};
-    if (std::optional<Point> action = selector.select(ctx, rng)) return action;
+    const SelectionContext ctx{*w.region, w.hull,       w.behavior, s.proposed.preferred,
+                               s.current, s.preference, s.behaviors};
+    if (std::optional<Point> action = s.selector.select(ctx, rng)) return action;
     if (w.region->undecided() == 0 || tried == agenda.size()) break;
     if (left.empty()) left = scores;
     left[winner] = out_of_running;
-    const std::optional<std::size_t> next = pick_winner(left, rule.lower_wins(), tiebreak, rng);
+    const std::optional<std::size_t> next = pick_winner(left, lower_wins, s.tiebreak, rng);
     if (!next) break;
     winner = *next;
   }

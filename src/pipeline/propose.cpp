@@ -126,20 +126,4 @@ void propose_into(const Domain& d, const std::vector<Behavior>& behaviors, Alter
                     p.candidates);
 }
 
-std::optional<Point> median_point(const Region& r) {
-  if (r.empty()) return std::nullopt;
-  return median_point(r, r.hull());
-}
-
-std::optional<Point> median_point(const Region& r, const Box& hull) {
-  if (r.empty()) return std::nullopt;
-  const Domain& d = r.domain();
-  thread_local Point m;  // the midpoint, a per-thread buffer: only the answer is allocated
-  m.resize(d.size());
-  for (std::size_t i = 0; i < d.size(); ++i)
-    m[i] = midpoint(d[i], hull[i]);
-  if (r.contains(m)) return m;
-  return r.nearest(m);  // not in the region (not convex): its nearest point
-}
-
 }  // namespace intervote

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "intervote/region/connected.hpp"
 #include "intervote/random.hpp"
+#include "intervote/region/connected.hpp"
 #include "intervote/restriction/restriction.hpp"
 
 namespace intervote {
@@ -21,9 +21,7 @@ Box BoxRegion::hull() const {
 }
 
 bool BoxRegion::contains(const Point& x) const {
-  for (const Box& b : boxes_)
-    if (intervote::contains(domain(), b, x)) return true;
-  return false;
+  return intervote::contains(domain(), as_span(boxes_), x);
 }
 
 double BoxRegion::measure() const {
@@ -135,18 +133,8 @@ std::optional<Point> BoxRegion::sample(Rng& rng) const {
 }
 
 std::optional<Point> BoxRegion::nearest(const Point& x) const {
-  // Distances first: only the nearest point is made.
-  std::size_t best = boxes_.size();
-  double best_d = 0;
-  for (std::size_t i = 0; i < boxes_.size(); ++i) {
-    const double dist = normalized_distance(domain(), boxes_[i], x);
-    if (best == boxes_.size() || dist < best_d) {
-      best = i;
-      best_d = dist;
-    }
-  }
-  if (best == boxes_.size()) return std::nullopt;
-  return intervote::nearest(domain(), boxes_[best], x);
+  if (boxes_.empty()) return std::nullopt;
+  return intervote::nearest(domain(), boxes_[nearest_box(domain(), as_span(boxes_), x)], x);
 }
 
 }  // namespace intervote

@@ -8,8 +8,8 @@
 namespace intervote {
 
 BoxRestriction::BoxRestriction(std::shared_ptr<const Domain> domain, Box box, Mode mode)
-    : domain_(std::move(domain)), box_(std::move(box)), mode_(mode) {
-  check_box(*domain_, box_, /*within_domain=*/false, "restriction");
+    : domain_(std::move(domain)), form_{std::move(box), mode} {
+  check_box(*domain_, form_.box, /*within_domain=*/false, "restriction");
 }
 
 std::shared_ptr<BoxRestriction> BoxRestriction::from_bounds(
@@ -30,28 +30,30 @@ std::shared_ptr<BoxRestriction> BoxRestriction::from_bounds(
 }
 
 RegionPtr BoxRestriction::apply(const RegionPtr& region) const {
-  return mode_ == Mode::keep ? region->keep(box_) : region->forbid(box_);
+  return form_.mode == Mode::keep ? region->keep(form_.box) : region->forbid(form_.box);
 }
 
 Verdict BoxRestriction::classify(const Box& b) const {
   const Domain& d = *domain_;
-  if (mode_ == Mode::keep) {
-    if (inside(d, b, box_)) return Verdict::inside;
-    return cuts(d, b, box_) ? Verdict::boundary : Verdict::outside;
+  if (form_.mode == Mode::keep) {
+    if (inside(d, b, form_.box)) return Verdict::inside;
+    return cuts(d, b, form_.box) ? Verdict::boundary : Verdict::outside;
   }
   // F is the complement of R: b lies in cl(F) when R does not cut it, misses F inside R.
-  if (!cuts(d, b, box_)) return Verdict::inside;
-  return inside(d, b, box_) ? Verdict::outside : Verdict::boundary;
+  if (!cuts(d, b, form_.box)) return Verdict::inside;
+  return inside(d, b, form_.box) ? Verdict::outside : Verdict::boundary;
 }
 
 double BoxRestriction::clearance(const Domain& d, const Point& x) const {
   if (!admits(x)) return 0.0;
-  if (mode_ == Mode::forbid) return normalized_distance(d, x, nearest(d, box_, x));  // to R
+  if (form_.mode == Mode::forbid)
+    return normalized_distance(d, x, nearest(d, form_.box, x));  // to R
   // Keep K: the distance from x to K's complement, through the nearest face of K.
   double m = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < d.size(); ++i) {
-    if (d[i].circular && box_[i] == whole(d[i])) continue;
-    const double t = std::min(distance(d[i], x[i], box_[i].lo), distance(d[i], x[i], box_[i].hi));
+    if (d[i].circular && form_.box[i] == whole(d[i])) continue;
+    const double t =
+        std::min(distance(d[i], x[i], form_.box[i].lo), distance(d[i], x[i], form_.box[i].hi));
     m = std::min(m, t / d[i].width());
   }
   return m;
@@ -59,27 +61,27 @@ double BoxRestriction::clearance(const Domain& d, const Point& x) const {
 
 double BoxRestriction::violation(const Domain& d, const Point& x) const {
   if (admits(x)) return 0.0;
-  if (mode_ == Mode::keep) return normalized_distance(d, x, nearest(d, box_, x));  // to K
+  if (form_.mode == Mode::keep) return normalized_distance(d, x, nearest(d, form_.box, x));  // to K
   // Inside R: out through its nearest face, not through one on or past the domain's edge.
   double m = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < d.size(); ++i) {
     const Component& c = d[i];
-    if (c.circular && box_[i] == whole(c)) continue;
-    if (c.circular || box_[i].lo > c.min)
-      m = std::min(m, distance(c, x[i], box_[i].lo) / c.width());
-    if (c.circular || box_[i].hi < c.max)
-      m = std::min(m, distance(c, x[i], box_[i].hi) / c.width());
+    if (c.circular && form_.box[i] == whole(c)) continue;
+    if (c.circular || form_.box[i].lo > c.min)
+      m = std::min(m, distance(c, x[i], form_.box[i].lo) / c.width());
+    if (c.circular || form_.box[i].hi < c.max)
+      m = std::min(m, distance(c, x[i], form_.box[i].hi) / c.width());
   }
   return m;
 }
 
 bool BoxRestriction::admits(const Point& x) const {
-  if (mode_ == Mode::keep) return contains(*domain_, box_, x);
+  if (form_.mode == Mode::keep) return contains(*domain_, form_.box, x);
   // x ∈ cl(F) = the complement of R's interior, interior relative to the domain: a bound of R
   // on or past the domain's edge is no boundary (as for the regions, which never reach past it).
   for (std::size_t i = 0; i < domain_->size(); ++i) {
     const Component& c = (*domain_)[i];
-    const Interval& r = box_[i];
+    const Interval& r = form_.box[i];
     if (r.degenerate()) return true;
     if (!c.circular) {
       const bool above = r.lo < x[i] || (r.lo <= c.min && r.lo <= x[i]);

@@ -1,7 +1,8 @@
 #include <limits>
 
+#include "intervote/region/median.hpp"
+#include "intervote/restriction/distances.hpp"
 #include "intervote/select/point_selectors.hpp"
-#include "intervote/pipeline/propose.hpp"
 
 namespace intervote {
 
@@ -16,7 +17,7 @@ std::optional<Point> ChebyshevSelector::select(const SelectionContext& ctx, Rng&
   auto depth = [&](const Point& p) {
     double m = std::numeric_limits<double>::infinity();
     for (const Restriction* r : all)
-      m = std::min(m, r->clearance(d, p));
+      m = std::min(m, clearance(*r, d, p));
     return m;
   };
   std::optional<Point> best;

@@ -4,8 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "intervote/region/median.hpp"
+#include "intervote/restriction/distances.hpp"
 #include "intervote/restriction/feasible.hpp"
-#include "intervote/pipeline/propose.hpp"
 
 namespace intervote {
 
@@ -32,7 +33,7 @@ std::optional<Point> fallback_point(const std::shared_ptr<const Domain>& domain,
   auto cost = [&](const Point& x) {
     double c = 0;
     for (const Soft& s : soft)
-      c = std::max(c, s.weight * s.restriction->violation(d, x));
+      c = std::max(c, s.weight * violation(*s.restriction, d, x));
     return c;
   };
   auto away = [&](const Point& x) { return current ? normalized_distance(d, x, *current) : 0.0; };

@@ -1,5 +1,5 @@
+#include "intervote/region/median.hpp"
 #include "intervote/select/point_selectors.hpp"
-#include "intervote/pipeline/propose.hpp"
 
 namespace intervote {
 

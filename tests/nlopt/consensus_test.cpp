@@ -5,14 +5,14 @@
 #include <cmath>
 #include <numbers>
 
-#include "intervote/pipeline/action_selector.hpp"
-#include "intervote/region/box_region.hpp"
-#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/error.hpp"
 #include "intervote/nlopt/consensus.hpp"
 #include "intervote/nlopt/scenario.hpp"
-#include "intervote/pipeline/propose.hpp"
+#include "intervote/pipeline/action_selector.hpp"
 #include "intervote/random.hpp"
+#include "intervote/region/box_region.hpp"
+#include "intervote/region/median.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 
 namespace {
 

@@ -3,8 +3,8 @@
 // nothing while it runs (no temporary), and destroying its result frees exactly what it
 // allocated (every allocation is part of the result; nothing went to scratch or leaked).
 // Counted by the replaced global operator new/delete of benchmarks/allocation_counter.hpp,
-// per thread. Scratch buffers are per thread and grow to the largest decision once: the first
-// pass over the workload warms them up.
+// per thread. The decisions share one Workspace, whose buffers grow to the largest decision
+// once: the first pass over the workload warms them up.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -32,13 +32,14 @@ TEST_P(BoxPath, AllocatesOnlyTheResult) {
   const iv::ActionSelector selector(workload().domain, iv::preset(method));
   const auto& decisions = workload().methods.at(method);
   ASSERT_GE(decisions.size(), 100u);
+  iv::Workspace workspace;
   for (const auto& r : decisions)  // warm-up
-    (void)selector.decide(r.behaviors, r.current, r.seed);
+    (void)selector.decide(r.behaviors, r.current, r.seed, workspace);
 
   std::size_t allocating = 0;
   for (const auto& r : decisions) {
     const std::uint64_t a0 = t_allocations, f0 = t_deallocations;
-    auto* d = new iv::Decision(selector.decide(r.behaviors, r.current, r.seed));
+    auto* d = new iv::Decision(selector.decide(r.behaviors, r.current, r.seed, workspace));
     const std::uint64_t allocated = t_allocations - a0 - 1;  // less the `new` above
     const std::uint64_t freed_during = t_deallocations - f0;
     const std::uint64_t f1 = t_deallocations;

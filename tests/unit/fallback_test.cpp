@@ -2,11 +2,11 @@
 // of the soft ones.
 #include <gtest/gtest.h>
 
+#include "intervote/error.hpp"
+#include "intervote/io/scenario.hpp"
 #include "intervote/pipeline/action_selector.hpp"
 #include "intervote/restriction/box_restriction.hpp"
-#include "intervote/error.hpp"
 #include "intervote/select/fallback.hpp"
-#include "intervote/io/scenario.hpp"
 
 namespace {
 
@@ -101,8 +101,8 @@ TEST(Fallback, ViolationOfABox) {
   EXPECT_DOUBLE_EQ(forbid->violation(*d, {3, 5}), 0.1);  // out through x = 2
   EXPECT_DOUBLE_EQ(forbid->violation(*d, {9, 5}), 0.0);
   // The generic probe finds the same along an axis (within its bisection).
-  EXPECT_NEAR(forbid->Restriction::violation(*d, {3, 5}), 0.1, 1e-6);
-  EXPECT_NEAR(keep->Restriction::violation(*d, {7, 3}), 0.3, 1e-6);
+  EXPECT_NEAR(probed_violation(*forbid, *d, {3, 5}), 0.1, 1e-6);
+  EXPECT_NEAR(probed_violation(*keep, *d, {7, 3}), 0.3, 1e-6);
 }
 
 }  // namespace

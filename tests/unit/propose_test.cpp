@@ -5,9 +5,10 @@
 
 #include <memory>
 
-#include "intervote/region/box_region.hpp"
 #include "intervote/error.hpp"
 #include "intervote/pipeline/propose.hpp"
+#include "intervote/region/box_region.hpp"
+#include "intervote/region/median.hpp"
 #include "test_support.hpp"
 
 namespace {

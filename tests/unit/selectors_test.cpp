@@ -7,11 +7,11 @@
 #include <memory>
 #include <set>
 
+#include "intervote/error.hpp"
+#include "intervote/random.hpp"
 #include "intervote/region/box_region.hpp"
 #include "intervote/restriction/box_restriction.hpp"
-#include "intervote/error.hpp"
 #include "intervote/select/point_selectors.hpp"
-#include "intervote/random.hpp"
 
 namespace {
 
@@ -341,7 +341,7 @@ TEST(ChebyshevSelector, AwayFromACornerObstacle) {
   const auto p = f.select(intervote::ChebyshevSelector{});
   ASSERT_TRUE(p.has_value());
   EXPECT_EQ(*p, (Point{10, 10}));
-  EXPECT_NEAR(f.behaviors[0].restrictions[0]->clearance(*d, *p), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(intervote::clearance(*f.behaviors[0].restrictions[0], *d, *p), std::sqrt(0.5), 1e-12);
 }
 
 TEST(ChebyshevSelector, KeepBoxClearanceIsTheDistanceToItsNearestFace) {
@@ -354,8 +354,8 @@ TEST(ChebyshevSelector, KeepBoxClearanceIsTheDistanceToItsNearestFace) {
 TEST(ChebyshevSelector, DefaultClearanceProbesAdmits) {
   const auto d = square10();
   // From x0 = 5 the wall at 7 is 0.2 widths away; the other directions reach the domain edge.
-  EXPECT_NEAR(RightWall{}.clearance(*d, {5, 5}), 0.2, 2e-3);
-  EXPECT_EQ(RightWall{}.clearance(*d, {8, 5}), 0.0);
+  EXPECT_NEAR(intervote::clearance(RightWall{}, *d, {5, 5}), 0.2, 2e-3);
+  EXPECT_EQ(intervote::clearance(RightWall{}, *d, {8, 5}), 0.0);
 }
 
 TEST(ChebyshevSelector, WithoutRestrictionsItIsTheMedian) {

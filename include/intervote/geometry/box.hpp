@@ -69,6 +69,11 @@ bool keep_boxes(const Domain& d, std::span<const Box> boxes, const Box& k, BoxLi
 inline std::span<const Box> as_span(const BoxList& boxes) {
   return {boxes.data(), boxes.size()};
 }
+// Whether some box of a list holds x.
+bool contains(const Domain& d, std::span<const Box> boxes, const Point& x);
+// The index of the box of a non-empty list nearest to x in normalized distance (the first of
+// equals).
+std::size_t nearest_box(const Domain& d, std::span<const Box> boxes, const Point& x);
 // The interval hull of boxes (the smallest box containing them all).
 Box hull(const Domain& d, std::span<const Box> boxes);
 inline Box hull(const Domain& d, const BoxList& boxes) {

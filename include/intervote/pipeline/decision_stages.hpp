@@ -6,10 +6,11 @@
 #include <vector>
 
 #include "intervote/pipeline/behavior.hpp"
-#include "intervote/vote/clones.hpp"
 #include "intervote/pipeline/decision.hpp"
 #include "intervote/pipeline/options.hpp"
 #include "intervote/pipeline/propose.hpp"
+#include "intervote/pipeline/workspace.hpp"
+#include "intervote/vote/clones.hpp"
 
 namespace intervote {
 
@@ -20,33 +21,24 @@ class VotingRule;
 // The phases of Algorithm 1 after `propose` (propose.hpp), one function each: what
 // ActionSelector::decide runs in order, exposed so that each can be reused or timed alone
 // (benchmarks/workload_benchmark.cpp). Each reads the earlier phases' results and writes only
-// its own.
-
-// What the restriction phase leaves of each candidate. When every restriction is a box (the box
-// path) a candidate stays a list of boxes until it is summarised, so that no region is built
-// only to be cut again or split into pieces; otherwise it is a region. Reused from decision to
-// decision, its buffers keep their capacity (the lists are never shrunk: `size` counts them).
-struct Restricted {
-  bool box_path = false;
-  std::size_t size = 0;            // candidates
-  std::vector<RegionPtr> regions;  // !box_path: regions[j] of candidates[j]
-  std::vector<BoxList> boxes;      // box_path: boxes[j] of candidates[j], canonical order
-  BoxList spare;                   // box_path: where one restriction's result is built
-};
+// its own; the buffers they keep between decisions live in a Workspace (workspace.hpp).
 
 // 2. restrict: every behaviour's restrictions, in order, on every candidate's box; vetoes get
-// one entry per restriction. Throws LimitError when more than `cap` cells are held at once.
+// one entry per restriction. A candidate stays a list of boxes, cut in place by the box algebra,
+// while the restrictions have a box form, so that no region is built only to be cut again; the
+// first restriction without one turns it into a BoxRegion and applies itself to that. Throws
+// LimitError when more than `cap` cells are held at once.
 void restrict_candidates(const std::shared_ptr<const Domain>& domain,
                          const std::vector<Candidate>& candidates,
                          const std::vector<Behavior>& behaviors, std::size_t cap, Restricted& out,
                          std::vector<Veto>& vetoes);
 
 // 3. summarise: the non-empty candidates become agenda entries under the split policy (and the
-// `before` transform), in canonical order with their piece numbers. Throws LimitError past `cap`
-// entries.
+// `before` transform), in canonical order with their piece numbers. Throws LimitError past
+// `o.agenda_cap` entries.
 std::vector<AgendaItem> summarise(const std::shared_ptr<const Domain>& domain, const Options& o,
                                   const Proposals& proposed, const Restricted& restricted,
-                                  const std::vector<Behavior>& behaviors);
+                                  const std::vector<Behavior>& behaviors, SummaryBuffers& buffers);
 
 // 4. elicit: every behaviour measures every agenda entry and ranks the agenda by its measure.
 // Throws LimitError past kMaxMeasures (behaviours × entries), before allocating them.
@@ -55,22 +47,29 @@ void elicit(const Domain& d, const PreferenceOptions& pref, const Proposals& pro
             std::vector<Ballot>& ballots);
 
 // 5. aggregate: the vote over the ballots, the pieces of one proposal forming one group for the
-// clone policy.
+// clone policy (`group_of` holds each entry's group).
 CloneVote aggregate(const VotingRule& rule, const VoteOptions& vote,
                     const std::vector<AgendaItem>& agenda, std::size_t behaviors,
                     const std::vector<Ballot>& ballots,
-                    const std::vector<std::vector<double>>& measures, Rng& rng);
+                    const std::vector<std::vector<double>>& measures,
+                    std::vector<std::size_t>& group_of, Rng& rng);
+
+// What the select phase reads besides the vote's result.
+struct Selection {
+  const PointSelector& selector;
+  const VotingRule& rule;  // which way scores win, for the next best
+  TieBreak tiebreak;
+  const Proposals& proposed;
+  const std::vector<Behavior>& behaviors;
+  const std::optional<Point>& current;
+  const PreferenceOptions& preference;
+};
 
 // 6. select: a point inside the exact winning region. An undecided winner (a paved piece in which
 // no point is found: perhaps empty) where the selector finds no point either yields to the next
 // best score, by the same tie-break, until a point is found; `winner` is updated to the entry
 // the action came from (left as it was when no point is found).
-std::optional<Point> select_action(const PointSelector& selector, const VotingRule& rule,
-                                   TieBreak tiebreak, const Proposals& proposed,
-                                   const std::vector<Behavior>& behaviors,
-                                   const std::optional<Point>& current,
-                                   const PreferenceOptions& pref,
-                                   const std::vector<AgendaItem>& agenda,
+std::optional<Point> select_action(const Selection& s, const std::vector<AgendaItem>& agenda,
                                    const std::vector<double>& scores, std::size_t& winner,
                                    Rng& rng);
 

@@ -35,7 +35,7 @@ Proposals propose(const Domain& d, const std::vector<Behavior>& behaviors, Alter
                   Indifference indifference, const std::optional<Point>& current,
                   std::size_t cap = static_cast<std::size_t>(-1));
 
-// Buffers that propose_into keeps between calls (ActionSelector::decide holds one per thread):
+// Buffers that propose_into keeps between calls (a Workspace holds them, workspace.hpp):
 // once grown to the largest decision, proposing allocates nothing.
 struct ProposalBuffers {
   std::vector<std::vector<Alternative>> spare;  // lists of behaviours beyond the current count
@@ -45,11 +45,5 @@ struct ProposalBuffers {
 void propose_into(const Domain& d, const std::vector<Behavior>& behaviors, AlternativeForm form,
                   Indifference indifference, const std::optional<Point>& current, std::size_t cap,
                   Proposals& out, ProposalBuffers& buffers);
-
-// The median of a region's hull, repaired into the region (its nearest point) when the region
-// is not convex: the median-before transform and the median point selector.
-std::optional<Point> median_point(const Region& r);
-// The same, with the region's hull already at hand.
-std::optional<Point> median_point(const Region& r, const Box& hull);
 
 }  // namespace intervote

@@ -8,7 +8,7 @@
 namespace intervote {
 
 // A union of closed boxes, pairwise disjoint up to their boundaries: the exact result of
-// applying box restrictions to a box (DESIGN §3.1–3.2).
+// applying box restrictions to a box (docs/design.md §3.1–3.2).
 class BoxRegion final : public Region {
  public:
   BoxRegion(std::shared_ptr<const Domain> domain, BoxList boxes);
@@ -32,6 +32,7 @@ class BoxRegion final : public Region {
   RegionPtr forbid(const Box& r) const override;
   std::optional<Point> sample(Rng& rng) const override;
   std::optional<Point> nearest(const Point& x) const override;
+  const BoxList* as_boxes() const override { return &boxes_; }
 
  private:
   BoxList boxes_;

@@ -23,8 +23,9 @@ using RegionPtr = std::shared_ptr<const Region>;
 using RegionList = boost::container::small_vector<RegionPtr, 2>;
 
 // The exact set an alternative becomes once restrictions are applied: a closed subset of the
-// domain. The core has one kind (a union of boxes, BoxRegion); the solvers add polygon and
-// nonlinear kinds. The pipeline only talks to this interface.
+// domain. Kinds: "box" (BoxRegion, a union of boxes) and "paved" (PavedRegion, a paving under
+// restrictions no exact algebra covers) in the core, "polygon" (intervote::cgal's PolygonRegion)
+// in a solver. The pipeline only talks to this interface.
 class Region : public std::enable_shared_from_this<Region> {
  public:
   explicit Region(std::shared_ptr<const Domain> domain) : domain_(std::move(domain)) {}
@@ -39,7 +40,7 @@ class Region : public std::enable_shared_from_this<Region> {
   RegionPtr shared_self() const { return weak_from_this().lock(); }
 
  public:
-  // "box", "polygon", "nonlinear": what represents the set (printed in decisions).
+  // "box", "paved", "polygon": what represents the set (printed in decisions).
   virtual std::string_view kind() const = 0;
   virtual bool empty() const = 0;
   // Tight interval hull (on a circle the shortest arc covering the set).
@@ -53,7 +54,7 @@ class Region : public std::enable_shared_from_this<Region> {
   // Size of the representation (boxes, polygons, cells): what the agenda cap counts.
   virtual std::size_t size() const = 0;
 
-  // The connected pieces, in canonical order (DESIGN §3.3).
+  // The connected pieces, in canonical order (docs/design.md §3.3).
   virtual RegionList pieces() const = 0;
   // The finest natural parts (the boxes of a union of boxes), in canonical order.
   virtual RegionList cells() const = 0;
@@ -67,6 +68,9 @@ class Region : public std::enable_shared_from_this<Region> {
   // cl(region ∩ F) for a restriction this kind has no exact algebra for: by default a paving
   // (PavedRegion) of this region under the restriction, certified by the restriction's classify.
   virtual RegionPtr constrain(const std::shared_ptr<const Restriction>& r) const;
+  // The region as its union of boxes, when it is one (BoxRegion; canonical order): a capability
+  // that lets the box algebra and the box summaries work on the boxes themselves.
+  virtual const BoxList* as_boxes() const { return nullptr; }
   // Pieces of this region that are neither proved non-empty nor proved empty (a paving's
   // undecided pieces); 0 for exact kinds.
   virtual std::size_t undecided() const { return 0; }

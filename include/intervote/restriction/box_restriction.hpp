@@ -5,15 +5,16 @@
 #include <utility>
 #include <vector>
 
+#include "intervote/restriction/distances.hpp"
 #include "intervote/restriction/restriction.hpp"
 
 namespace intervote {
 
 // Keep a box (F = the box) or forbid one (R = the box). A component the restriction does not
 // name spans the whole domain, so a one-component box is the paper's Table 1.
-class BoxRestriction final : public Restriction {
+class BoxRestriction final : public Restriction, public Distances {
  public:
-  enum class Mode { keep, forbid };
+  using Mode = RestrictionMode;
 
   BoxRestriction(std::shared_ptr<const Domain> domain, Box box, Mode mode);
 
@@ -24,20 +25,21 @@ class BoxRestriction final : public Restriction {
       const std::vector<std::pair<std::string, Interval>>& bounds, Mode mode,
       const std::string& field = "restriction");
 
-  const Box& box() const { return box_; }
-  Mode mode() const { return mode_; }
+  const Box& box() const { return form_.box; }
+  Mode mode() const { return form_.mode; }
 
   std::string_view kind() const override { return "box"; }
   RegionPtr apply(const RegionPtr& region) const override;
   bool admits(const Point& x) const override;
   Verdict classify(const Box& b) const override;
+  const BoxForm* as_box() const override { return &form_; }
+  const Distances* distances() const override { return this; }
   double clearance(const Domain& d, const Point& x) const override;
   double violation(const Domain& d, const Point& x) const override;
 
  private:
   std::shared_ptr<const Domain> domain_;
-  Box box_;
-  Mode mode_;
+  BoxForm form_;
 };
 
 }  // namespace intervote

@@ -14,12 +14,25 @@ namespace intervote {
 // A classification may answer boundary when it cannot decide, never inside or outside wrongly.
 enum class Verdict { inside, outside, boundary };
 
+// Whether a restriction's set is the feasible set F (keep) or the forbidden set R (forbid, F
+// its complement).
+enum class RestrictionMode { keep, forbid };
+
+// A restriction that is one box kept or forbidden: what the box algebra (box.hpp) applies
+// exactly, without building a region.
+struct BoxForm {
+  Box box;
+  RestrictionMode mode = RestrictionMode::forbid;
+};
+
+class Distances;
 class Restriction;
 using RestrictionPtr = std::shared_ptr<const Restriction>;
 
 // A behaviour's restriction: a feasible set F (or a forbidden set R, F its complement).
 // Applying it to a region gives cl(region ∩ F). New kinds (polygons, nonlinear predicates)
-// implement this interface; the pipeline never asks which kind it holds.
+// implement this interface; the pipeline never asks which kind it holds, only which optional
+// capabilities it declares (as_box, distances).
 class Restriction : public std::enable_shared_from_this<Restriction> {
  public:
   virtual ~Restriction() = default;
@@ -32,19 +45,17 @@ class Restriction : public std::enable_shared_from_this<Restriction> {
   virtual bool admits(const Point& x) const = 0;
   // Where box b lies relative to cl(F) (a certified answer or boundary).
   virtual Verdict classify(const Box& b) const = 0;
-  // How far x is from the forbidden set (the complement of F), in normalized distance (each
-  // component divided by its width, geodesic on circles); 0 when x is not admitted. The default
-  // probes the 2n axis directions from x with admits() (to 2^-20 of a width), an upper estimate
-  // of the Euclidean distance; kinds with geometry override it exactly.
-  virtual double clearance(const Domain& d, const Point& x) const;
-  // The converse, for the empty-agenda fallback (fallback.hpp): how far x is from the nearest
-  // admitted point, in normalized distance; 0 when x is admitted, infinity when no admitted point
-  // is found. The default probes the axis directions from x as clearance() does (an upper
-  // estimate); kinds with geometry override it exactly.
-  virtual double violation(const Domain& d, const Point& x) const;
   // How finely a region under this restriction is paved when no exact algebra applies (a
   // paving under several restrictions takes the finest tolerance and the largest budgets).
   virtual PavingOptions paving() const { return {}; }
+
+  // Capabilities, declared by the kinds that have them (nullptr otherwise).
+  // The restriction as one box kept or forbidden, when it is one: the restriction phase then
+  // cuts a union of boxes in place (the paper's Table 1) instead of building regions.
+  virtual const BoxForm* as_box() const { return nullptr; }
+  // Exact distances to F and to its complement (distances.hpp); without them, clearance() and
+  // violation() probe admits() along the axes.
+  virtual const Distances* distances() const { return nullptr; }
 };
 
 }  // namespace intervote

@@ -6,14 +6,13 @@
 
 #include <CGAL/Polygon_2_algorithms.h>
 
-#include "intervote/region/box_region.hpp"
 #include "intervote/cgal/polygon_region.hpp"
 #include "intervote/error.hpp"
+#include "intervote/region/box_region.hpp"
 #include "region_support.hpp"
 #include "thin.hpp"
 
 namespace intervote::cgal {
-
 
 namespace {
 
@@ -125,9 +124,9 @@ std::unique_ptr<Polygon_set_2> on_band(const Plane& plane, std::unique_ptr<Polyg
 }
 
 // No box of the region can touch the set, in the band or across a seam (bounds apart).
-bool apart(const BoxRegion& region, const Plane& plane, const PlaneSet& set) {
+bool apart(const BoxList& boxes, const Plane& plane, const PlaneSet& set) {
   Plane::RectList rs;
-  for (const Box& b : region.boxes()) {
+  for (const Box& b : boxes) {
     rs.clear();
     plane.rectangles(b, rs);
     for (const Plane::Rect& r : rs) {
@@ -203,12 +202,12 @@ void PolygonRestriction::init(std::unique_ptr<Polygon_set_2> raw, const std::str
 
 RegionPtr PolygonRestriction::apply(const RegionPtr& region) const {
   if (region->empty()) return region;
-  if (const auto* boxes = dynamic_cast<const BoxRegion*>(region.get())) {
+  if (const BoxList* boxes = region->as_boxes()) {
     // Boxes the set leaves alone or removes whole, told without a Boolean operation (exact):
     // forbid keeps A when R misses A's interior and removes A inside R; keep keeps A inside F.
     bool all_inside = true, all_outside = true, flat = false;
     Plane::RectList rs;
-    for (const Box& b : boxes->boxes()) {
+    for (const Box& b : *boxes) {
       rs.clear();
       plane_.rectangles(b, rs);
       for (const Plane::Rect& r : rs) {
@@ -229,8 +228,7 @@ RegionPtr PolygonRestriction::apply(const RegionPtr& region) const {
       if (mode_ == Mode::keep && all_outside && apart(*boxes, plane_, *band_))
         return std::make_shared<BoxRegion>(domain_, BoxList{});
     }
-    const auto polygons = PolygonRegion::from_boxes(
-        domain_, plane_, std::span<const Box>(boxes->boxes().data(), boxes->boxes().size()));
+    const auto polygons = PolygonRegion::from_boxes(domain_, plane_, as_span(*boxes));
     return mode_ == Mode::keep ? polygons->keep_set(*band_) : polygons->forbid_set(*band_);
   }
   if (const auto* p = dynamic_cast<const PolygonRegion*>(region.get()))
@@ -313,6 +311,10 @@ double PolygonRestriction::clearance(const Domain&, const Point& x) const {
       visit(h);
   }
   return best;
+}
+
+double PolygonRestriction::violation(const Domain& d, const Point& x) const {
+  return probed_violation(*this, d, x);
 }
 
 }  // namespace intervote::cgal

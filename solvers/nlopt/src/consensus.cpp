@@ -6,7 +6,7 @@
 
 #include <nlopt.hpp>
 
-#include "intervote/pipeline/propose.hpp"
+#include "intervote/region/median.hpp"
 #include "search_space.hpp"
 
 namespace intervote::nlopt {

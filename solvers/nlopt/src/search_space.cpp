@@ -5,8 +5,8 @@
 
 #include <nlopt.h>
 
-#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 
 namespace intervote::nlopt::detail {
 
@@ -26,17 +26,17 @@ double signed_distance(const Component& c, const Interval& v, double x) {
   return contains(c, v, x) ? -to_ends : to_ends;
 }
 
-double box_violation(const Domain& d, const BoxRestriction& r, const Point& x) {
+double box_violation(const Domain& d, const BoxForm& r, const Point& x) {
   double worst = -1.0;  // a box that restricts nothing
   bool any = false;
   for (std::size_t i = 0; i < d.size(); ++i) {
-    const Interval& v = r.box()[i];
+    const Interval& v = r.box[i];
     if (v == whole(d[i])) continue;
     const double s = signed_distance(d[i], v, x[i]);
     worst = any ? std::max(worst, s) : s;
     any = true;
   }
-  if (r.mode() == BoxRestriction::Mode::keep) return worst;
+  if (r.mode == RestrictionMode::keep) return worst;
   // Forbidding R: inside R the violation is the depth in R, outside it the margin.
   return -worst;
 }
@@ -83,7 +83,7 @@ double violation(const Domain& d, const Restriction& r, const Point& x) {
     const double g = p->g(std::span<const double>(x.data(), x.size()));
     return std::isnan(g) ? kUndefined : std::clamp(g, -kUndefined, kUndefined);
   }
-  if (const auto* b = dynamic_cast<const BoxRestriction*>(&r)) return box_violation(d, *b, x);
+  if (const BoxForm* b = r.as_box()) return box_violation(d, *b, x);
   return r.admits(x) ? 0.0 : 1.0;
 }
 

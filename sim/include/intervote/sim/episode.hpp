@@ -38,7 +38,7 @@ struct StepRecord {
   const World* world = nullptr;  // the world during the step (valid during the call)
   // The decision's inputs (valid until the next step): what a workload recorder replays.
   const std::vector<Behavior>* behaviors = nullptr;
-  std::optional<Point> current;    // the agent's action before the step
+  std::optional<Point> current;     // the agent's action before the step
   std::uint64_t decision_seed = 0;  // the seed the decision was given
 };
 using StepObserver = std::function<void(const StepRecord&)>;
@@ -81,6 +81,7 @@ class Episode {
   std::uint64_t seed_;
   std::shared_ptr<const Domain> domain_;
   ActionSelector selector_;
+  Workspace workspace_;  // the decisions' buffers, from step to step
   World world_;
   Rng change_rng_;
   AgentState agent_;

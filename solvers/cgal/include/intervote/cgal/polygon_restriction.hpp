@@ -7,6 +7,7 @@
 
 #include "intervote/cgal/plane.hpp"
 #include "intervote/cgal/plane_set.hpp"
+#include "intervote/restriction/distances.hpp"
 #include "intervote/restriction/restriction.hpp"
 
 namespace intervote::cgal {
@@ -19,9 +20,9 @@ namespace intervote::cgal {
 //
 // apply() is exact on BoxRegion and on PolygonRegion over the same two components; any other
 // region is handed to its constrain() (the core's paving, certified by classify()).
-class PolygonRestriction final : public Restriction {
+class PolygonRestriction final : public Restriction, public Distances {
  public:
-  enum class Mode { keep, forbid };
+  using Mode = RestrictionMode;
   using Vertex = std::array<double, 2>;  // {x, y}: values of over[0] and over[1]
   using Ring = std::vector<Vertex>;
 
@@ -54,9 +55,12 @@ class PolygonRestriction final : public Restriction {
   RegionPtr apply(const RegionPtr& region) const override;
   bool admits(const Point& x) const override;
   Verdict classify(const Box& b) const override;
+  const Distances* distances() const override { return this; }
   // Exact up to rounding: the normalized distance from x to the polygon's boundary (keep) or to
   // the polygon (forbid), geodesic on circles; 0 when x is not admitted.
   double clearance(const Domain& d, const Point& x) const override;
+  // Probed along the axes (distances.hpp).
+  double violation(const Domain& d, const Point& x) const override;
 
  private:
   std::shared_ptr<const Domain> domain_;

@@ -1,4 +1,4 @@
-#include "intervote/restriction/restriction.hpp"
+#include "intervote/restriction/distances.hpp"
 
 #include <cmath>
 #include <limits>
@@ -45,12 +45,22 @@ double shortest_change(const Restriction& r, const Domain& d, const Point& x) {
 
 }  // namespace
 
-double Restriction::clearance(const Domain& d, const Point& x) const {
-  return admits(x) ? shortest_change(*this, d, x) : 0.0;
+double probed_clearance(const Restriction& r, const Domain& d, const Point& x) {
+  return r.admits(x) ? shortest_change(r, d, x) : 0.0;
 }
 
-double Restriction::violation(const Domain& d, const Point& x) const {
-  return admits(x) ? 0.0 : shortest_change(*this, d, x);
+double probed_violation(const Restriction& r, const Domain& d, const Point& x) {
+  return r.admits(x) ? 0.0 : shortest_change(r, d, x);
+}
+
+double clearance(const Restriction& r, const Domain& d, const Point& x) {
+  const Distances* exact = r.distances();
+  return exact ? exact->clearance(d, x) : probed_clearance(r, d, x);
+}
+
+double violation(const Restriction& r, const Domain& d, const Point& x) {
+  const Distances* exact = r.distances();
+  return exact ? exact->violation(d, x) : probed_violation(r, d, x);
 }
 
 }  // namespace intervote
