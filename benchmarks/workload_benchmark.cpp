@@ -40,8 +40,9 @@ const std::vector<RecordedDecision>& decisions(const std::string& method) {
 // The replay must be the recorded decision, bit for bit: else the figure is not the workload's.
 bool replays(const iv::ActionSelector& selector, const std::vector<RecordedDecision>& ds,
              std::string& why) {
+  iv::Workspace workspace;
   for (const RecordedDecision& r : ds) {
-    const iv::Decision d = selector.decide(r.behaviors, r.current, r.seed);
+    const iv::Decision d = selector.decide(r.behaviors, r.current, r.seed, workspace);
     if (d.agenda.size() != r.agenda || d.action != r.action) {
       why = "rate " + std::to_string(r.rate) + " run " + std::to_string(r.run) + " step " +
             std::to_string(r.step) + " does not replay as recorded";
