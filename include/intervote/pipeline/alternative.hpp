@@ -11,7 +11,7 @@ namespace intervote {
 
 // What one behaviour proposes: one interval per component (a degenerate [v, v] is a discrete
 // value), or indifference ("any") — the whole component for restriction purposes, ignored by
-// the behaviour's own preference measure (DESIGN §3.4).
+// the behaviour's own preference measure (docs/design.md §3.4).
 // One flag per component, up to 8 stored inline (copying an alternative does not allocate).
 using Flags = boost::container::small_vector<bool, 8>;
 

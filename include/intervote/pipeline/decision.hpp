@@ -31,7 +31,7 @@ struct Veto {
 // Everything one run of Algorithm 1 produced. An empty agenda is a locked decision:
 // no winner, no action.
 struct Decision {
-  std::vector<AgendaItem> agenda;             // canonical order (DESIGN §3.3)
+  std::vector<AgendaItem> agenda;             // canonical order (docs/design.md §3.3)
   std::vector<Ballot> ballots;                // one per behaviour, in behaviour order
   std::vector<std::vector<double>> measures;  // measures[b][i]: behaviour b's measure of item i
   std::vector<double> scores;                 // scores[i] belongs to agenda[i]

@@ -14,7 +14,7 @@
 
 namespace intervote {
 
-// How restricted alternatives become agenda entries (DESIGN §3.3).
+// How restricted alternatives become agenda entries (docs/design.md §3.3).
 // pieces: each connected piece (the paper); boxes: each box of the box decomposition;
 // whole: one entry per proposal, possibly non-convex; best-piece: only the piece its proposer
 // ranks first.
@@ -63,7 +63,7 @@ struct Options {
 // LimitError before allocating them instead of taking gigabytes.
 inline constexpr std::size_t kMaxMeasures = std::size_t{1} << 22;
 
-// The paper's six methods (Table 2, DESIGN §5): no-indiff-1, no-indiff-2, product,
+// The paper's six methods (Table 2, docs/design.md §5): no-indiff-1, no-indiff-2, product,
 // median-before, median-after, one-of-result. Throws InputError on `field` if unknown.
 Options preset(std::string_view name, const std::string& field = "method");
 std::vector<std::string_view> preset_names();

@@ -16,7 +16,7 @@ struct Candidate {
   Box box;
 };
 
-// Phase 1 of Algorithm 1 under a method's choices (DESIGN §5).
+// Phase 1 of Algorithm 1 under a method's choices (docs/design.md §5).
 struct Proposals {
   // preferred[b]: behaviour b's proposals as it will measure the agenda against them.
   std::vector<std::vector<Alternative>> preferred;
