@@ -96,8 +96,8 @@ void bm_stage(benchmark::State& state, const std::string& method, Stage stage) {
   const iv::Options o = iv::preset(method);
   const std::shared_ptr<const iv::Domain>& domain = g_workload->domain;
   const iv::Domain& dom = *domain;
-  const auto rule = iv::make_voting_rule(o.vote.rule, o.vote.ties, o.vote.approval);
-  const auto selector = iv::make_point_selector(o.select);
+  const auto& rule = o.vote.rule;
+  const auto& selector = o.select.method;
   struct Work {
     const RecordedDecision* r = nullptr;
     iv::Proposals proposed;

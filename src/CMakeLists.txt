@@ -5,8 +5,8 @@ add_library(intervote_core
   arbiter/context_steering.cpp
   arbiter/damn.cpp
   arbiter/fusion.cpp
-  arbiter/make_arbiter.cpp
   arbiter/priority.cpp
+  arbiter/wish.cpp
   geometry/box.cpp
   geometry/domain.cpp
   geometry/interval.cpp
@@ -16,6 +16,7 @@ add_library(intervote_core
   pipeline/options.cpp
   pipeline/propose.cpp
   pipeline/workspace.cpp
+  parameters.cpp
   random.cpp
   region/box_region.cpp
   region/connected.cpp
@@ -27,7 +28,6 @@ add_library(intervote_core
   select/chebyshev.cpp
   select/closest_current.cpp
   select/fallback.cpp
-  select/make_point_selector.cpp
   select/median.cpp
   select/normal_current.cpp
   select/proposer.cpp

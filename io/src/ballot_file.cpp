@@ -4,8 +4,8 @@
 
 #include "intervote/error.hpp"
 #include "intervote/io/json_input.hpp"
-#include "intervote/random.hpp"
 #include "intervote/io/scenario.hpp"
+#include "intervote/random.hpp"
 
 namespace intervote {
 
@@ -13,7 +13,7 @@ using json_in::element;
 using json_in::member;
 using nlohmann::json;
 
-BallotFile read_ballot_file(const json& j) {
+BallotFile read_ballot_file(const json& j, const Registry& registry) {
   json_in::expect_object(j, "", {"alternatives", "ballots", "vote"});
   BallotFile f;
   if (!j.contains("alternatives")) throw InputError("alternatives", "is required");
@@ -59,16 +59,16 @@ BallotFile read_ballot_file(const json& j) {
       if (!seen[a]) throw InputError(bf, "does not rank '" + f.alternatives[a] + "'");
     f.ballots.push_back(std::move(ballot));
   }
-  if (j.contains("vote")) f.vote = read_vote_options(j["vote"], "vote", f.vote);
-  make_voting_rule(f.vote.rule, f.vote.ties, f.vote.approval, "vote.rule");
+  if (j.contains("vote")) f.vote = read_vote_options(j["vote"], "vote", f.vote, registry);
   return f;
 }
 
 nlohmann::ordered_json count_ballot_file(const BallotFile& f) {
-  const auto rule = make_voting_rule(f.vote.rule, f.vote.ties, f.vote.approval, "vote.rule");
-  const std::vector<double> scores = rule->scores(f.ballots, f.alternatives.size());
+  if (!f.vote.rule) throw InputError("vote.rule", "is null");
+  const VotingRule& rule = *f.vote.rule;
+  const std::vector<double> scores = rule.scores(f.ballots, f.alternatives.size());
   Rng rng(f.vote.seed);
-  const auto winner = pick_winner(scores, rule->lower_wins(), f.vote.tiebreak, rng);
+  const auto winner = pick_winner(scores, rule.lower_wins(), f.vote.tiebreak, rng);
   nlohmann::ordered_json out;
   nlohmann::ordered_json s = nlohmann::ordered_json::object();
   for (std::size_t i = 0; i < scores.size(); ++i)

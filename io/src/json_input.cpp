@@ -16,6 +16,11 @@ std::string type_name(const nlohmann::json& j) {
 
 void expect_object(const nlohmann::json& j, const std::string& field,
                    std::initializer_list<std::string_view> allowed) {
+  expect_object(j, field, std::vector<std::string_view>(allowed));
+}
+
+void expect_object(const nlohmann::json& j, const std::string& field,
+                   const std::vector<std::string_view>& allowed) {
   if (!j.is_object())
     throw InputError(field.empty() ? "scenario" : field, "expected an object, got " + type_name(j));
   for (const auto& [key, value] : j.items()) {
@@ -69,6 +74,20 @@ Interval bounds(const nlohmann::json& j, const std::string& field) {
   if (!j.is_array() || j.size() != 2)
     throw InputError(field, "expected a number or a pair [lo, hi]");
   return {number(j[0], element(field, 0)), number(j[1], element(field, 1))};
+}
+
+std::vector<std::pair<std::string, Interval>> named_bounds(const Domain& d, const nlohmann::json& j,
+                                                           const std::string& field,
+                                                           bool allow_any) {
+  if (!j.is_object()) throw InputError(field, "expected an object of component bounds");
+  std::vector<std::pair<std::string, Interval>> out;
+  for (const auto& [key, value] : j.items()) {
+    const std::string f = member(field, key);
+    d.index(key, f);  // unknown component: an error naming it
+    if (allow_any && value.is_string() && value.get<std::string>() == "any") continue;
+    out.emplace_back(key, bounds(value, f));
+  }
+  return out;
 }
 
 namespace {

@@ -1,11 +1,9 @@
 #include "intervote/io/scenario.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <set>
 
 #include "intervote/arbiter/arbiter.hpp"
-#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/error.hpp"
 #include "intervote/io/json_input.hpp"
 
@@ -38,21 +36,6 @@ std::shared_ptr<const Domain> read_domain(const json& j, const std::string& fiel
   return std::make_shared<const Domain>(std::move(comps));
 }
 
-// {"speed": 1, "heading": [20, 40], "other": "any"}: named bounds, "any" left out.
-std::vector<std::pair<std::string, Interval>> read_bounds(const Domain& d, const json& j,
-                                                          const std::string& field,
-                                                          bool allow_any) {
-  if (!j.is_object()) throw InputError(field, "expected an object of component bounds");
-  std::vector<std::pair<std::string, Interval>> out;
-  for (const auto& [key, value] : j.items()) {
-    const std::string f = member(field, key);
-    d.index(key, f);  // unknown component: an error naming it
-    if (allow_any && value.is_string() && value.get<std::string>() == "any") continue;
-    out.emplace_back(key, json_in::bounds(value, f));
-  }
-  return out;
-}
-
 Point read_current(const Domain& d, const json& j, const std::string& field) {
   if (!j.is_object()) throw InputError(field, "expected an object of component values");
   Point p(d.size(), 0.0);
@@ -71,20 +54,29 @@ Point read_current(const Domain& d, const json& j, const std::string& field) {
   return p;
 }
 
+// The keys of a "vote", "select" or "baseline" object: the name's, the parameters every entry
+// of the catalogue declares, then `after`.
+template <class Made>
+std::vector<std::string_view> object_keys(const Catalogue<ObjectEntry<Made>>& c,
+                                          std::string_view name,
+                                          std::initializer_list<std::string_view> after = {}) {
+  std::vector<std::string_view> keys{name};
+  for (std::string_view k : parameter_keys(c))
+    keys.push_back(k);
+  keys.insert(keys.end(), after);
+  return keys;
+}
+
 }  // namespace
 
-VoteOptions read_vote_options(const json& v, const std::string& field, VoteOptions o) {
-  json_in::expect_object(v, field, {"rule", "ties", "tiebreak", "seed", "approval", "clones"});
+VoteOptions read_vote_options(const json& v, const std::string& field, VoteOptions o,
+                              const Registry& registry) {
+  json_in::expect_object(v, field,
+                         object_keys(registry.rules, "rule", {"tiebreak", "seed", "clones"}));
   if (v.contains("clones"))
     o.clones = parse_clones(json_in::string(v["clones"], member(field, "clones")),
                             member(field, "clones"));
-  if (v.contains("ties"))
-    o.ties = parse_ties(json_in::string(v["ties"], member(field, "ties")), member(field, "ties"));
-  if (v.contains("rule")) o.rule = json_in::string(v["rule"], member(field, "rule"));
-  if (v.contains("approval"))
-    o.approval = json_in::number(v["approval"], member(field, "approval"));
-  if (!(o.approval >= 0)) throw InputError(member(field, "approval"), "must be a number >= 0");
-  make_voting_rule(o.rule, o.ties, o.approval, member(field, "rule"));  // names its field
+  o.rule = read_object(registry.rules, v, "rule", member(field, "rule"), field, o.rule);
   if (v.contains("tiebreak"))
     o.tiebreak = parse_tie_break(json_in::string(v["tiebreak"], member(field, "tiebreak")),
                                  member(field, "tiebreak"));
@@ -92,16 +84,11 @@ VoteOptions read_vote_options(const json& v, const std::string& field, VoteOptio
   return o;
 }
 
-ScenarioReader::ScenarioReader() {
-  add_restriction_kind("box",
-                       [](const std::shared_ptr<const Domain>& d, const json& spec, bool keep,
-                          const std::string& field) -> RestrictionPtr {
-                         return BoxRestriction::from_bounds(
-                             d, read_bounds(*d, spec, field, /*allow_any=*/false),
-                             keep ? BoxRestriction::Mode::keep : BoxRestriction::Mode::forbid,
-                             field);
-                       });
-}
+ScenarioReader::ScenarioReader()
+    : registry_(std::shared_ptr<const Registry>(&core_registry(), [](const Registry*) {})) {}
+
+ScenarioReader::ScenarioReader(Registry registry)
+    : registry_(std::make_shared<const Registry>(std::move(registry))) {}
 
 Options ScenarioReader::read_options(const json& j, const std::string& field, Options o) const {
   auto f = [&](const char* key) { return field.empty() ? std::string(key) : member(field, key); };
@@ -113,9 +100,18 @@ Options ScenarioReader::read_options(const json& j, const std::string& field, Op
   if (j.contains("before")) o.before = parse_before_vote(text("before"), f("before"));
   if (j.contains("split")) o.split = parse_split(text("split"), f("split"));
   if (j.contains("fallback")) o.fallback = json_in::boolean(j["fallback"], f("fallback"));
+  const Registry& r = *registry_;
   if (j.contains("baseline")) {
-    o.baseline = text("baseline");                                     // "": the vote
-    if (!o.baseline.empty()) make_arbiter(o.baseline, f("baseline"));  // names its field
+    const json& b = j["baseline"];
+    const std::string bf = f("baseline");
+    if (b.is_object()) {  // {"name": NAME, parameters...}
+      json_in::expect_object(b, bf, object_keys(r.arbiters, "name"));
+      o.baseline = read_object(r.arbiters, b, "name", member(bf, "name"), bf, o.baseline);
+    } else if (const std::string name = json_in::string(b, bf); name.empty()) {
+      o.baseline = nullptr;  // "": the vote
+    } else {
+      o.baseline = read_object(r.arbiters, json{{"name", name}}, "name", bf, bf, o.baseline);
+    }
   }
   if (j.contains("agenda_cap")) {
     const std::uint64_t cap = json_in::unsigned_integer(j["agenda_cap"], f("agenda_cap"));
@@ -133,45 +129,15 @@ Options ScenarioReader::read_options(const json& j, const std::string& field, Op
       o.preference.combine = parse_combine(ptext("combine"), member(pf, "combine"));
     if (p.contains("scale")) o.preference.scale = parse_scale(ptext("scale"), member(pf, "scale"));
   }
-  if (j.contains("vote")) o.vote = read_vote_options(j["vote"], f("vote"), o.vote);
+  if (j.contains("vote")) o.vote = read_vote_options(j["vote"], f("vote"), o.vote, r);
   if (j.contains("select")) {
     const json& sel = j["select"];
     const std::string sf = f("select");
-    json_in::expect_object(sel, sf, {"method", "sigma", "budget"});
-    if (sel.contains("method"))
-      o.select.method = json_in::string(sel["method"], member(sf, "method"));
-    if (sel.contains("sigma")) o.select.sigma = json_in::number(sel["sigma"], member(sf, "sigma"));
-    if (sel.contains("budget")) {
-      const std::uint64_t b = json_in::unsigned_integer(sel["budget"], member(sf, "budget"));
-      if (b < 1 || b > 1000000000) throw InputError(member(sf, "budget"), "must be in [1, 1e9]");
-      o.select.budget = static_cast<int>(b);
-    }
-    if (auto it = selectors_.find(o.select.method); it != selectors_.end()) {
-      o.select.custom = it->second(o.select, sf);
-    } else {
-      const auto core = point_selector_names();
-      if (std::find(core.begin(), core.end(), o.select.method) == core.end()) {
-        std::string known;
-        for (auto n : core)
-          known += (known.empty() ? "" : ", ") + std::string(n);
-        for (const auto& [n, factory] : selectors_)
-          known += ", " + n;
-        throw InputError(member(sf, "method"),
-                         "unknown point selector '" + o.select.method + "' (" + known + ")");
-      }
-      make_point_selector(o.select, sf);  // checks sigma and budget
-      o.select.custom = nullptr;          // the core's selector, not a base's custom one
-    }
+    json_in::expect_object(sel, sf, object_keys(r.selectors, "method"));
+    o.select.method =
+        read_object(r.selectors, sel, "method", member(sf, "method"), sf, o.select.method);
   }
   return o;
-}
-
-void ScenarioReader::add_restriction_kind(std::string key, RestrictionParser parser) {
-  kinds_[std::move(key)] = std::move(parser);
-}
-
-void ScenarioReader::add_point_selector(std::string method, SelectorFactory factory) {
-  selectors_[std::move(method)] = std::move(factory);
 }
 
 RestrictionPtr ScenarioReader::read_restriction(const std::shared_ptr<const Domain>& d,
@@ -182,16 +148,14 @@ RestrictionPtr ScenarioReader::read_restriction(const std::shared_ptr<const Doma
   const bool keep = j.contains("keep");
   const std::string f = member(field, keep ? "keep" : "forbid");
   const json& set = j[keep ? "keep" : "forbid"];
-  std::string known;
-  for (const auto& [k, parser] : kinds_)
-    known += (known.empty() ? "" : ", ") + k;
+  const Catalogue<RestrictionKind>& kinds = registry_->restrictions;
   if (!set.is_object() || set.size() != 1)
-    throw InputError(f, "expected an object with one restriction kind (" + known + ")");
-  const auto it = kinds_.find(set.begin().key());
-  if (it == kinds_.end())
+    throw InputError(f, "expected an object with one restriction kind (" + kinds.names() + ")");
+  const RestrictionKind* kind = kinds.find(set.begin().key());
+  if (kind == nullptr)
     throw InputError(member(f, set.begin().key()),
-                     "unknown restriction kind (expected one of: " + known + ")");
-  return it->second(d, set.begin().value(), keep, member(f, it->first));
+                     "unknown restriction kind (expected one of: " + kinds.names() + ")");
+  return kind->make(d, set.begin().value(), keep, member(f, kind->name));
 }
 
 Scenario ScenarioReader::parse(std::string_view text) const {
@@ -230,9 +194,10 @@ Scenario ScenarioReader::read(const json& j) const {
       if (p.is_array()) {  // several proposals (e.g. no-indiff-2's two bounds of an obstacle)
         for (std::size_t k = 0; k < p.size(); ++k)
           beh.proposals.push_back(Alternative::from_bounds(
-              d, read_bounds(d, p[k], element(pf, k), true), element(pf, k)));
+              d, json_in::named_bounds(d, p[k], element(pf, k), true), element(pf, k)));
       } else {
-        beh.proposals.push_back(Alternative::from_bounds(d, read_bounds(d, p, pf, true), pf));
+        beh.proposals.push_back(
+            Alternative::from_bounds(d, json_in::named_bounds(d, p, pf, true), pf));
       }
     }
     if (bs[b].contains("restrict")) {
@@ -302,7 +267,7 @@ ordered_json to_json(const Scenario& s, const Decision& dec) {
   out["vetoes"] = std::move(vetoes);
   if (dec.undecided > 0) out["undecided"] = dec.undecided;  // only a paving can leave any
   if (dec.fallback) out["fallback"] = true;
-  if (!s.options.baseline.empty()) out["baseline"] = s.options.baseline;
+  if (s.options.baseline) out["baseline"] = std::string(s.options.baseline->name());
   return out;
 }
 

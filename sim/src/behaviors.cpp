@@ -72,6 +72,11 @@ RestrictionPtr avoid_box_restriction(const std::shared_ptr<const Domain>& domain
   return std::make_shared<BoxRestriction>(domain, std::move(box), BoxRestriction::Mode::forbid);
 }
 
+std::vector<std::string> priority_order() {
+  return {std::string(kAvoidObstacle), std::string(kTowardGoal), std::string(kInertia),
+          std::string(kGoFast)};
+}
+
 std::vector<Behavior> make_behaviors(const SimConfig& config, const Method& method,
                                      const std::shared_ptr<const Domain>& domain,
                                      const AgentState& agent, Cell target,
@@ -85,20 +90,21 @@ std::vector<Behavior> make_behaviors(const SimConfig& config, const Method& meth
   std::vector<Behavior> out;
   out.reserve(3 + perceived.size());
   // GoFast: the wished speed, whatever the heading.
-  out.push_back({"GoFast", {alternative(point(config.wished_speed), whole(heading), true)}, {}});
+  out.push_back(
+      {std::string(kGoFast), {alternative(point(config.wished_speed), whole(heading), true)}, {}});
   // TowardGoal: the heading to the target, at the current speed.
   const double goal = bearing(agent.position, centre(target));
-  out.push_back({"TowardGoal",
+  out.push_back({std::string(kTowardGoal),
                  {alternative(point(s), discrete ? point(goal)
                                                  : arc(goal - config.goal_tolerance,
                                                        goal + config.goal_tolerance))},
                  {}});
   // Inertia: keep the current speed and heading.
   if (discrete) {
-    out.push_back({"Inertia", {alternative(point(s), point(h))}, {}});
+    out.push_back({std::string(kInertia), {alternative(point(s), point(h))}, {}});
   } else {
     const double ds = config.inertia_speed_tolerance, dh = config.inertia_heading_tolerance;
-    out.push_back({"Inertia",
+    out.push_back({std::string(kInertia),
                    {alternative({std::max(speed.min, s - ds), std::min(speed.max, s + ds)},
                                 arc(h - dh, h + dh))},
                    {}});
@@ -110,7 +116,8 @@ std::vector<Behavior> make_behaviors(const SimConfig& config, const Method& meth
   for (const Cell& c : perceived) {
     const ObstacleView v = view_obstacle(agent.position, c);
     Behavior b;
-    b.name = "AvoidObstacle(" + std::to_string(c.x) + "," + std::to_string(c.y) + ")";
+    b.name =
+        std::string(kAvoidObstacle) + "(" + std::to_string(c.x) + "," + std::to_string(c.y) + ")";
     const double left = wrap360(v.sector_lo - config.avoid_margin);
     const double right = wrap360(v.sector_hi + config.avoid_margin);
     if (!discrete) {

@@ -19,6 +19,12 @@ namespace {
 
 constexpr std::string_view kExact = "exact-";
 
+// The core's kinds under the simulator's defaults, built once.
+const Registry& simulator_core() {
+  static const Registry r = simulator_registry();
+  return r;
+}
+
 std::string known_names() {
   std::string known;
   for (const std::string& n : builtin_method_names())
@@ -45,9 +51,22 @@ std::vector<std::string> builtin_method_names() {
   std::vector<std::string> out = paper_method_names();
   for (const char* n : {"median-before", "median-after", "one-of-result"})
     out.push_back(std::string(kExact) + n);
-  for (std::string_view n : arbiter_names())
-    out.push_back(std::string(n));
+  for (const ArbiterEntry& e : core_registry().arbiters.entries())
+    out.push_back(e.name);
   return out;
+}
+
+Registry simulator_registry(Registry base) {
+  if (const ArbiterEntry* priority = base.arbiters.find("priority")) {
+    ArbiterEntry entry = *priority;
+    for (ParameterSpec& s : entry.parameters)
+      if (s.key == "order") {
+        s.value = priority_order();
+        s.description += "; in the simulator " + intervote::to_string(s.value);
+      }
+    base.arbiters.add(std::move(entry));
+  }
+  return base;
 }
 
 Method method_by_name(std::string_view name, const std::string& field) {
@@ -61,11 +80,9 @@ Method method_by_name(std::string_view name, const std::string& field) {
     m.restriction = RestrictionForm::exact;
   }
   // A baseline decides on the interval proposals of median-after, without a vote.
-  const std::vector<std::string_view> baselines = arbiter_names();
-  const bool baseline =
-      std::find(baselines.begin(), baselines.end(), preset_name) != baselines.end();
+  const bool baseline = simulator_core().arbiters.find(preset_name) != nullptr;
   m.options = preset(baseline ? "median-after" : preset_name, field);
-  if (baseline) m.options.baseline = std::string(preset_name);
+  if (baseline) m.options.baseline = simulator_core().make_arbiter(preset_name, {}, field);
   if (preset_name == "no-indiff-2") m.avoid = AvoidProposals::bounds;
   return m;
 }
@@ -81,7 +98,11 @@ void require_available(const Method& m) {
                                    "this build has none (configure with NLopt and muparser)");
 }
 
-Method read_method(const json& j, const std::string& field, const ScenarioReader& reader) {
+namespace {
+
+// read_method with a reader already under the simulator's defaults.
+Method read_simulator_method(const json& j, const std::string& field,
+                             const ScenarioReader& reader) {
   if (j.is_string()) return method_by_name(j.get<std::string>(), field);
   json_in::expect_object(
       j, field,
@@ -108,14 +129,21 @@ Method read_method(const json& j, const std::string& field, const ScenarioReader
   return m;
 }
 
+}  // namespace
+
+Method read_method(const json& j, const std::string& field, const ScenarioReader& reader) {
+  return read_simulator_method(j, field, ScenarioReader(simulator_registry(reader.registry())));
+}
+
 std::vector<Method> read_methods(const json& j, const std::string& field,
                                  const ScenarioReader& reader) {
   json_in::expect_array(j, field);
+  const ScenarioReader simulator(simulator_registry(reader.registry()));
   std::vector<Method> out;
   std::set<std::string, std::less<>> names;
   for (std::size_t i = 0; i < j.size(); ++i) {
     const std::string f = element(field, i);
-    Method m = read_method(j[i], f, reader);
+    Method m = read_simulator_method(j[i], f, simulator);
     if (j[i].is_object() && is_builtin(m.name))
       throw InputError(member(f, "name"),
                        "'" + m.name + "' is a built-in method; give yours another name");
@@ -126,6 +154,60 @@ std::vector<Method> read_methods(const json& j, const std::string& field,
   }
   return out;
 }
+
+namespace {
+
+template <class Made>
+nlohmann::ordered_json name_of(const Made* object) {
+  return object ? nlohmann::ordered_json(std::string(object->name())) : nullptr;
+}
+
+// The object's parameter `key`, else the default of the first entry that declares it.
+template <class Made>
+nlohmann::ordered_json parameter_or_default(const Catalogue<ObjectEntry<Made>>& c,
+                                            const Made* object, std::string_view key) {
+  if (object)
+    if (const Parameters p = object->parameters(); const ParameterValue* v = p.find(key))
+      return intervote::to_json(*v);
+  for (const ObjectEntry<Made>& e : c.entries())
+    if (const ParameterSpec* s = find_parameter(e, key)) return intervote::to_json(s->value);
+  return nullptr;
+}
+
+// Whether each of the object's parameters is its entry's default.
+template <class Made>
+bool at_defaults(const Catalogue<ObjectEntry<Made>>& c, const Made& object,
+                 std::initializer_list<std::string_view> skip = {}) {
+  const ObjectEntry<Made>* entry = c.find(object.name());
+  for (const Parameter& p : object.parameters()) {
+    if (std::find(skip.begin(), skip.end(), p.name) != skip.end()) continue;
+    const ParameterSpec* s = entry ? find_parameter(*entry, p.name) : nullptr;
+    if (s == nullptr || s->value != p.value) return false;
+  }
+  return true;
+}
+
+// The object's parameters but `skip`, where they differ from its entry's defaults.
+template <class Made>
+void add_other_parameters(nlohmann::ordered_json& j, const Catalogue<ObjectEntry<Made>>& c,
+                          const Made* object, std::initializer_list<std::string_view> skip) {
+  if (!object || at_defaults(c, *object, skip)) return;
+  for (const Parameter& p : object->parameters())
+    if (std::find(skip.begin(), skip.end(), p.name) == skip.end())
+      j[p.name] = intervote::to_json(p.value);
+}
+
+// "" for the vote, the name for a baseline at its defaults, else {"name", parameters}.
+nlohmann::ordered_json baseline_json(const Arbiter* a) {
+  if (!a) return "";
+  if (at_defaults(simulator_core().arbiters, *a)) return std::string(a->name());
+  nlohmann::ordered_json j = {{"name", std::string(a->name())}};
+  for (const Parameter& p : a->parameters())
+    j[p.name] = intervote::to_json(p.value);
+  return j;
+}
+
+}  // namespace
 
 nlohmann::ordered_json to_json(const Method& m) {
   const Options& o = m.options;
@@ -138,18 +220,24 @@ nlohmann::ordered_json to_json(const Method& m) {
   j["before"] = to_string(o.before);
   j["split"] = to_string(o.split);
   j["fallback"] = o.fallback;
-  j["baseline"] = o.baseline;
+  j["baseline"] = baseline_json(o.baseline.get());
   j["agenda_cap"] = o.agenda_cap;
   j["preference"] = {{"measure", to_string(o.preference.measure)},
                      {"combine", to_string(o.preference.combine)},
                      {"scale", to_string(o.preference.scale)}};
-  j["vote"] = {{"rule", o.vote.rule},
-               {"ties", to_string(o.vote.ties)},
+  const Registry& r = simulator_core();
+  const VotingRule* rule = o.vote.rule.get();
+  const PointSelector* selector = o.select.method.get();
+  j["vote"] = {{"rule", name_of(rule)},
+               {"ties", parameter_or_default(r.rules, rule, "ties")},
                {"tiebreak", to_string(o.vote.tiebreak)},
-               {"approval", o.vote.approval},
+               {"approval", parameter_or_default(r.rules, rule, "approval")},
                {"clones", to_string(o.vote.clones)}};
-  j["select"] = {
-      {"method", o.select.method}, {"sigma", o.select.sigma}, {"budget", o.select.budget}};
+  add_other_parameters(j["vote"], r.rules, rule, {"ties", "approval"});
+  j["select"] = {{"method", name_of(selector)},
+                 {"sigma", parameter_or_default(r.selectors, selector, "sigma")},
+                 {"budget", parameter_or_default(r.selectors, selector, "budget")}};
+  add_other_parameters(j["select"], r.selectors, selector, {"sigma", "budget"});
   return j;
 }
 

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "input.hpp"
+#include "intervote/builtins.hpp"
 #include "intervote/error.hpp"
 #include "intervote/experiment/csv_export.hpp"
 #include "intervote/experiment/merge.hpp"
@@ -17,12 +18,11 @@
 #include "intervote/experiment/runner.hpp"
 #include "intervote/experiment/store.hpp"
 #include "intervote/experiment/summary.hpp"
+#include "intervote/experiment/trace.hpp"
 #include "intervote/io/json_input.hpp"
 #include "intervote/sim/config.hpp"
 #include "intervote/sim/episode.hpp"
 #include "intervote/sim/method.hpp"
-#include "intervote/experiment/trace.hpp"
-#include "reader.hpp"
 
 namespace intervote::cli {
 
@@ -92,7 +92,8 @@ int run(const ExperimentArgs& a) {
   std::vector<std::string> chosen = sim::paper_method_names();
   if (cfg.contains("methods")) {
     chosen.clear();
-    for (const sim::Method& m : sim::read_methods(cfg["methods"], "methods", make_reader())) {
+    for (const sim::Method& m :
+         sim::read_methods(cfg["methods"], "methods", ScenarioReader(builtin_registry()))) {
       chosen.push_back(m.name);
       bool builtin = false;
       for (const sim::Method& k : known)
@@ -173,8 +174,12 @@ Command add_experiment(CLI::App& app) {
   sub->add_option("--db", a->db, "SQLite database to write (created if missing)")->required();
   CLI::Option* runs = sub->add_option("--runs", a->runs, "runs per method and rate (default 200)")
                           ->check(CLI::PositiveNumber);
+  std::string builtin;
+  for (const std::string& n : sim::builtin_method_names())
+    builtin += (builtin.empty() ? "" : ", ") + n;
   sub->add_option("--methods", a->methods,
-                  "comma-separated method names (default the paper's six)");
+                  "comma-separated method names: built-in (" + builtin +
+                      ") or the configuration's; default the paper's six");
   sub->add_option("--rates", a->rates, "comma-separated change rates in % (default 5,10,15,20,25)");
   CLI::Option* seed = sub->add_option("--seed", a->seed, "experiment seed (default 1)");
   sub->add_option("--jobs", a->jobs, "worker threads (default 1; results do not depend on it)")

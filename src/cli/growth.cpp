@@ -8,17 +8,13 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
 #include "heap_meter.hpp"
+#include "intervote/builtins.hpp"
 #include "intervote/error.hpp"
 #include "intervote/experiment/growth.hpp"
-
-#ifdef INTERVOTE_HAVE_CGAL
-#include "intervote/cgal/polygon_restriction.hpp"
-#endif
-#ifdef INTERVOTE_HAVE_NLOPT
-#include "intervote/nlopt/predicate_restriction.hpp"
-#endif
 
 namespace intervote::cli {
 
@@ -71,21 +67,21 @@ std::vector<std::size_t> counts(const std::string& text, const std::string& fiel
   return out;
 }
 
+// The polygon and nonlinear shapes through the restriction kinds "polygon" and "where" of the
+// solvers this build has (builtin_registry()); a kind it lacks leaves its shape empty.
 experiment::GrowthSolvers solvers() {
   experiment::GrowthSolvers s;
-#ifdef INTERVOTE_HAVE_CGAL
-  s.polygon = [](const std::shared_ptr<const Domain>& d, const experiment::GrowthRing& ring) {
-    return std::make_shared<cgal::PolygonRestriction>(d, std::array<std::string, 2>{"x1", "x2"},
-                                                      ring, std::vector<experiment::GrowthRing>{},
-                                                      cgal::PolygonRestriction::Mode::forbid);
-  };
-#endif
-#ifdef INTERVOTE_HAVE_NLOPT
-  s.nonlinear = [](const std::shared_ptr<const Domain>& d, const std::string& predicate) {
-    return nlopt::PredicateRestriction::from_expression(
-        d, predicate, nlopt::PredicateRestriction::Mode::forbid, "nonlinear");
-  };
-#endif
+  const Registry& r = builtin_registry();
+  if (const RestrictionKind* polygon = r.restrictions.find("polygon"))
+    s.polygon = [polygon](const std::shared_ptr<const Domain>& d,
+                          const experiment::GrowthRing& ring) {
+      const nlohmann::json spec = {{"over", {"x1", "x2"}}, {"points", ring}};
+      return polygon->make(d, spec, /*keep=*/false, "polygon");
+    };
+  if (const RestrictionKind* where = r.restrictions.find("where"))
+    s.nonlinear = [where](const std::shared_ptr<const Domain>& d, const std::string& predicate) {
+      return where->make(d, nlohmann::json(predicate), /*keep=*/false, "nonlinear");
+    };
   return s;
 }
 

@@ -19,11 +19,12 @@ ActionSelector::ActionSelector(Domain domain, Options options)
 ActionSelector::ActionSelector(std::shared_ptr<const Domain> domain, Options options)
     : domain_(std::move(domain)),
       options_(std::move(options)),
-      rule_(make_voting_rule(options_.vote.rule, options_.vote.ties, options_.vote.approval)),
-      selector_(options_.select.custom ? options_.select.custom
-                                       : make_point_selector(options_.select)) {
+      rule_(options_.vote.rule),
+      selector_(options_.select.method),
+      arbiter_(options_.baseline) {
   if (!domain_ || domain_->size() == 0) throw InputError("domain", "needs at least one component");
-  if (!options_.baseline.empty()) arbiter_ = make_arbiter(options_.baseline);
+  if (!rule_) throw InputError("vote.rule", "is null");
+  if (!selector_) throw InputError("select.method", "is null");
   if (options_.agenda_cap == 0) throw InputError("agenda_cap", "must be at least 1");
 }
 

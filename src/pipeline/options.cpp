@@ -1,12 +1,60 @@
 #include "intervote/pipeline/options.hpp"
 
 #include "intervote/error.hpp"
+#include "intervote/select/point_selectors.hpp"
+#include "intervote/vote/inverse_borda.hpp"
 
 namespace intervote {
 
+std::shared_ptr<const VotingRule> default_voting_rule() {
+  static const std::shared_ptr<const VotingRule> rule = std::make_shared<const InverseBorda>();
+  return rule;
+}
+
+std::shared_ptr<const PointSelector> default_point_selector() {
+  static const std::shared_ptr<const PointSelector> median =
+      std::make_shared<const MedianSelector>();
+  return median;
+}
+
+namespace {
+
+// The paper's methods (Table 2), each what it changes of the common options.
+struct Preset {
+  std::string_view name;
+  void (*apply)(Options& o);
+};
+
+constexpr Preset kPresets[] = {
+    // no-indiff-2 differs only in what AvoidObstacle proposes (two alternatives).
+    {"no-indiff-1",
+     [](Options& o) {
+       o.alternatives = AlternativeForm::discrete;
+       o.indifference = Indifference::current;
+     }},
+    {"no-indiff-2",
+     [](Options& o) {
+       o.alternatives = AlternativeForm::discrete;
+       o.indifference = Indifference::current;
+     }},
+    {"product",
+     [](Options& o) {
+       o.alternatives = AlternativeForm::discrete;
+       o.indifference = Indifference::joker;
+     }},
+    {"median-before", [](Options& o) { o.before = BeforeVote::median; }},
+    {"median-after", [](Options& o) { o.select.method = default_point_selector(); }},
+    {"one-of-result",
+     [](Options& o) { o.select.method = std::make_shared<const NormalCurrentSelector>(); }},
+};
+
+}  // namespace
+
 std::vector<std::string_view> preset_names() {
-  return {"no-indiff-1",   "no-indiff-2",  "product",
-          "median-before", "median-after", "one-of-result"};
+  std::vector<std::string_view> out;
+  for (const Preset& p : kPresets)
+    out.push_back(p.name);
+  return out;
 }
 
 Options preset(std::string_view name, const std::string& field) {
@@ -15,26 +63,15 @@ Options preset(std::string_view name, const std::string& field) {
   // measure ranks alike.
   o.preference.measure = Measure::dissemblance;
   o.vote.tiebreak = TieBreak::random;
-  if (name == "no-indiff-1" || name == "no-indiff-2") {
-    // no-indiff-2 differs only in what AvoidObstacle proposes (two alternatives).
-    o.alternatives = AlternativeForm::discrete;
-    o.indifference = Indifference::current;
-  } else if (name == "product") {
-    o.alternatives = AlternativeForm::discrete;
-    o.indifference = Indifference::joker;
-  } else if (name == "median-before") {
-    o.before = BeforeVote::median;
-  } else if (name == "median-after") {
-    o.select.method = "median";
-  } else if (name == "one-of-result") {
-    o.select.method = "normal-current";
-  } else {
-    std::string known;
-    for (auto n : preset_names())
-      known += (known.empty() ? "" : ", ") + std::string(n);
-    throw InputError(field, "unknown method '" + std::string(name) + "' (" + known + ")");
-  }
-  return o;
+  for (const Preset& p : kPresets)
+    if (p.name == name) {
+      p.apply(o);
+      return o;
+    }
+  std::string known;
+  for (const Preset& p : kPresets)
+    known += (known.empty() ? "" : ", ") + std::string(p.name);
+  throw InputError(field, "unknown method '" + std::string(name) + "' (" + known + ")");
 }
 
 namespace {

@@ -1,7 +1,15 @@
-#include "intervote/select/point_selectors.hpp"
+#include <cmath>
+
 #include "intervote/random.hpp"
+#include "intervote/select/point_selectors.hpp"
 
 namespace intervote {
+
+NormalCurrentSelector::NormalCurrentSelector(double sigma, std::int64_t budget) : sigma_(sigma) {
+  if (!(sigma > 0) || !std::isfinite(sigma)) throw InputError("sigma", "must be a positive number");
+  if (budget < 1 || budget > 1000000000) throw InputError("budget", "must be in [1, 1e9]");
+  budget_ = static_cast<int>(budget);
+}
 
 std::optional<Point> NormalCurrentSelector::select(const SelectionContext& ctx, Rng& rng) const {
   if (ctx.region.empty()) return std::nullopt;

@@ -1,19 +1,8 @@
 #include "intervote/vote/voting_rule.hpp"
 
-#include <cmath>
-
 #include "intervote/detail/small_vector.hpp"
 
-#include "intervote/vote/approval_voting.hpp"
-#include "intervote/vote/baldwin.hpp"
-#include "intervote/vote/copeland.hpp"
 #include "intervote/error.hpp"
-#include "intervote/vote/inverse_borda.hpp"
-#include "intervote/vote/kemeny.hpp"
-#include "intervote/vote/nanson.hpp"
-#include "intervote/vote/plurality.hpp"
-#include "intervote/vote/range_voting.hpp"
-#include "intervote/vote/schulze.hpp"
 
 namespace intervote {
 
@@ -44,32 +33,6 @@ std::vector<double> VotingRule::scores(const Profile& p) const {
   if (p.measures != nullptr && p.measures->size() != p.ballots.size())
     throw Error("VotingRule::scores: one row of measures per ballot");
   return tally(p);
-}
-
-std::vector<std::string_view> voting_rule_names() {
-  return {"inverse-borda", "plurality", "approval", "range", "copeland",
-          "schulze",       "kemeny",    "baldwin",  "nanson"};
-}
-
-std::unique_ptr<VotingRule> make_voting_rule(std::string_view name, Ties ties, double approval,
-                                             const std::string& field) {
-  if (name == "inverse-borda") return std::make_unique<InverseBorda>(ties);
-  if (name == "plurality") return std::make_unique<Plurality>();
-  if (name == "approval") {
-    if (!(approval >= 0) || !std::isfinite(approval))
-      throw InputError("vote.approval", "must be a finite number >= 0");
-    return std::make_unique<ApprovalVoting>(approval);
-  }
-  if (name == "range") return std::make_unique<RangeVoting>();
-  if (name == "copeland") return std::make_unique<Copeland>();
-  if (name == "schulze") return std::make_unique<Schulze>();
-  if (name == "kemeny") return std::make_unique<Kemeny>();
-  if (name == "baldwin") return std::make_unique<Baldwin>(ties);
-  if (name == "nanson") return std::make_unique<Nanson>(ties);
-  std::string known;
-  for (std::string_view n : voting_rule_names())
-    known += (known.empty() ? "" : ", ") + std::string(n);
-  throw InputError(field, "unknown voting rule '" + std::string(name) + "' (" + known + ")");
 }
 
 Ties parse_ties(std::string_view s, const std::string& field) {

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "cgal_support.hpp"
+#include "intervote/io/registry.hpp"
 #include "intervote/pipeline/action_selector.hpp"
 
 namespace {
@@ -305,7 +306,8 @@ TEST(CrossPath, DecisionsAgree) {
       polygon_path.push_back(std::move(pb));
     }
     Options o;
-    o.select.method = deterministic[g.integer(0, 2)];
+    const std::string method = deterministic[g.integer(0, 2)];
+    o.select.method = intervote::core_registry().make_selector(method);
     o.split = splits[g.integer(0, 2)];
     o.preference.measure = measures[g.integer(0, 2)];
     o.vote.tiebreak = g.chance(0.5) ? intervote::TieBreak::first : intervote::TieBreak::random;
@@ -314,7 +316,7 @@ TEST(CrossPath, DecisionsAgree) {
     const ActionSelector selector(c.domain, o);
     const auto da = selector.decide(box_path, current);
     const auto db = selector.decide(polygon_path, current);
-    SCOPED_TRACE("decision seed " + std::to_string(seed) + " selector " + o.select.method);
+    SCOPED_TRACE("decision seed " + std::to_string(seed) + " selector " + method);
     ASSERT_EQ(da.agenda.size(), db.agenda.size());
     for (std::size_t i = 0; i < da.agenda.size(); ++i) {
       EXPECT_EQ(da.agenda[i].behavior, db.agenda[i].behavior);
@@ -343,10 +345,10 @@ TEST(CrossPath, DecisionsAgree) {
       // Two points of the region equally near the target (a tie the two paths break apart):
       // allowed, and counted; anything else is a failure.
       EXPECT_TRUE(wb.contains(*da.action));
-      const Point target = o.select.method == std::string("closest-current")
+      const Point target = method == "closest-current"
                                ? current
                                : intervote::midpoint(d, da.agenda[*da.winner].hull);
-      if (o.select.method != std::string("proposer")) {
+      if (method != "proposer") {
         EXPECT_NEAR(intervote::normalized_distance(d, *da.action, target),
                     intervote::normalized_distance(d, *db.action, target), 1e-12);
       }

@@ -6,9 +6,10 @@
 #include <thread>
 
 #include "cgal_support.hpp"
-#include "intervote/pipeline/action_selector.hpp"
 #include "intervote/cgal/scenario.hpp"
 #include "intervote/error.hpp"
+#include "intervote/io/scenario.hpp"
+#include "intervote/pipeline/action_selector.hpp"
 #include "intervote/random.hpp"
 
 namespace {
@@ -34,9 +35,9 @@ const char* kScenario = R"({
 })";
 
 ScenarioReader reader() {
-  ScenarioReader r;
-  intervote::cgal::add_cgal_restrictions(r);
-  return r;
+  intervote::Registry r = intervote::core_registry();
+  intervote::cgal::register_kinds(r);
+  return ScenarioReader(std::move(r));
 }
 
 TEST(PolygonScenario, DecidesEndToEnd) {
@@ -46,7 +47,7 @@ TEST(PolygonScenario, DecidesEndToEnd) {
   for (const char* method :
        {"median", "uniform", "closest-current", "normal-current", "proposer"}) {
     auto o = s.options;
-    o.select.method = method;
+    o.select.method = intervote::core_registry().make_selector(method);
     const ActionSelector selector(s.domain, o);
     const auto dec = selector.decide(s.behaviors, s.current);
     SCOPED_TRACE(method);
@@ -147,7 +148,7 @@ TEST(PolygonScenario, PolygonsOverTwoPlanes) {
 TEST(PolygonScenario, ConcurrentDecisions) {
   const auto s = reader().parse(kScenario);
   auto o = s.options;
-  o.select.method = "uniform";
+  o.select.method = intervote::core_registry().make_selector("uniform");
   const ActionSelector selector(s.domain, o);
   std::vector<intervote::Decision> serial;
   for (std::uint64_t seed = 0; seed < 40; ++seed)

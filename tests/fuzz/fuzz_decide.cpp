@@ -1,4 +1,4 @@
-// Scenario JSON through the CLI's reader (src/cli/reader.hpp: every restriction kind and point
+// Scenario JSON read as the CLI reads it (builtin_registry(): every restriction kind and point
 // selector this build has) into ActionSelector::decide, then printed as the CLI prints it.
 //
 // InputError and LimitError are the contract for bad input or a reached limit; any other
@@ -15,10 +15,10 @@
 #include <string_view>
 
 #include "fuzz_support.hpp"
-#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/builtins.hpp"
 #include "intervote/error.hpp"
 #include "intervote/io/scenario.hpp"
-#include "reader.hpp"
+#include "intervote/pipeline/action_selector.hpp"
 
 namespace {
 
@@ -54,7 +54,7 @@ void check(const Scenario& s, const Decision& dec) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > 4096) return 0;
-  static const ScenarioReader reader = cli::make_reader();
+  static const ScenarioReader reader(builtin_registry());
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
     const Scenario s = reader.parse(text);

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "intervote/error.hpp"
+#include "intervote/io/scenario.hpp"
 #include "intervote/nlopt/consensus.hpp"
 #include "intervote/nlopt/scenario.hpp"
 #include "intervote/pipeline/action_selector.hpp"
@@ -134,10 +135,9 @@ TEST(Consensus, NoWorseThanAGridOverRandomRegions) {
 // Through a scenario: "consensus" is a select.method once the reader knows it, and its action
 // satisfies the nonlinear restriction s * tan(h) < 10.
 TEST(Consensus, FromAScenarioWithANonlinearRestriction) {
-  ScenarioReader reader;
-  nlopt::add_nlopt_restrictions(reader);
-  nlopt::add_nlopt_selectors(reader);
-  const Scenario s = reader.parse(R"({
+  Registry registry = core_registry();
+  nlopt::register_kinds(registry);
+  const Scenario s = ScenarioReader(std::move(registry)).parse(R"({
     "domain": [{"name": "speed", "min": 0, "max": 20},
                {"name": "heading", "min": 0, "max": 80}],
     "select": {"method": "consensus"},

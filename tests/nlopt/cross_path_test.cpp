@@ -16,11 +16,12 @@
 #include <iomanip>
 #include <sstream>
 
+#include "intervote/io/registry.hpp"
+#include "intervote/nlopt/predicate_restriction.hpp"
 #include "intervote/pipeline/action_selector.hpp"
+#include "intervote/random.hpp"
 #include "intervote/region/box_region.hpp"
 #include "intervote/restriction/box_restriction.hpp"
-#include "intervote/nlopt/predicate_restriction.hpp"
-#include "intervote/random.hpp"
 
 namespace {
 
@@ -246,7 +247,8 @@ TEST(NonlinearCrossPath, DecisionsAgree) {
       nonlinear_path.push_back(std::move(nb_));
     }
     Options o;
-    o.select.method = deterministic[g.integer(0, 2)];
+    const std::string method = deterministic[g.integer(0, 2)];
+    o.select.method = intervote::core_registry().make_selector(method);
     o.split = splits[g.integer(0, 2)];
     o.preference.measure = measures[g.integer(0, 2)];
     o.vote.tiebreak = g.chance(0.5) ? TieBreak::first : TieBreak::random;
@@ -255,7 +257,7 @@ TEST(NonlinearCrossPath, DecisionsAgree) {
     const ActionSelector selector(dp, o);
     const Decision da = selector.decide(box_path, current);
     const Decision db = selector.decide(nonlinear_path, current);
-    SCOPED_TRACE("decision seed " + std::to_string(seed) + " selector " + o.select.method);
+    SCOPED_TRACE("decision seed " + std::to_string(seed) + " selector " + method);
     ASSERT_EQ(da.agenda.size(), db.agenda.size());
     for (std::size_t i = 0; i < da.agenda.size(); ++i) {
       EXPECT_EQ(da.agenda[i].behavior, db.agenda[i].behavior);

@@ -11,6 +11,8 @@
 
 #include "intervote/geometry/box.hpp"
 #include "intervote/geometry/domain.hpp"
+#include "intervote/io/registry.hpp"
+#include "intervote/nlopt/scenario.hpp"
 #include "intervote/random.hpp"
 #include "intervote/restriction/restriction.hpp"
 
@@ -30,6 +32,17 @@ using intervote::Component;
 using intervote::Domain;
 using intervote::Interval;
 using intervote::Point;
+
+// The core's kinds and intervote::nlopt's (the restriction kind "where", the selector
+// "consensus"), built once.
+inline const intervote::Registry& nlopt_registry() {
+  static const intervote::Registry r = [] {
+    intervote::Registry out = intervote::core_registry();
+    intervote::nlopt::register_kinds(out);
+    return out;
+  }();
+  return r;
+}
 
 // The paper's action: speed in [0, 20] (wider than the paper's 3, so that s * tan(h) < 10
 // bites), heading in [0, 360) circular.

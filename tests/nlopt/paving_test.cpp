@@ -5,9 +5,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "intervote/io/registry.hpp"
+#include "intervote/nlopt/predicate_restriction.hpp"
 #include "intervote/pipeline/action_selector.hpp"
 #include "intervote/region/box_region.hpp"
-#include "intervote/nlopt/predicate_restriction.hpp"
 #include "intervote/region/paved_region.hpp"
 
 namespace {
@@ -44,7 +45,7 @@ TEST(PredicatePaving, SpeedTimesTanHeadingBelowTen) {
   Options o;
   o.vote.tiebreak = TieBreak::first;
   for (const char* method : {"median", "uniform", "closest-current", "proposer", "chebyshev"}) {
-    o.select.method = method;
+    o.select.method = intervote::core_registry().make_selector(method);
     ActionSelector selector(d, o);
     const std::vector<Behavior> behaviors{
         {"GoFast", {Alternative::from_bounds(*d, {{"speed", {10, 20}}})}, {}},
@@ -98,7 +99,7 @@ TEST(PredicatePaving, SpeedTimesTanThroughTheSeam) {
   o.vote.tiebreak = TieBreak::first;
   for (const char* method :
        {"median", "uniform", "normal-current", "closest-current", "proposer", "chebyshev"}) {
-    o.select.method = method;
+    o.select.method = intervote::core_registry().make_selector(method);
     const std::vector<Behavior> behaviors{
         {"GoFast", {Alternative::from_bounds(*d, {{"speed", {10, 20}}})}, {}},
         {"Steer", {Alternative::from_bounds(*d, {{"heading", {330, 60}}})}, {keep}}};

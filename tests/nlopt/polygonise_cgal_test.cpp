@@ -6,12 +6,13 @@
 #include <cmath>
 #include <numbers>
 
-#include "intervote/pipeline/action_selector.hpp"
-#include "intervote/region/box_region.hpp"
 #include "intervote/cgal/polygon_restriction.hpp"
+#include "intervote/io/registry.hpp"
 #include "intervote/nlopt/polygonise.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
+#include "intervote/pipeline/action_selector.hpp"
 #include "intervote/random.hpp"
+#include "intervote/region/box_region.hpp"
 
 namespace {
 
@@ -122,7 +123,7 @@ TEST(PolygoniseToCgal, DecisionsAgreeWithinTheTolerance) {
   };
   for (const char* method : {"median", "closest-current", "proposer", "chebyshev"}) {
     Options o;
-    o.select.method = method;
+    o.select.method = intervote::core_registry().make_selector(method);
     o.vote.tiebreak = TieBreak::first;
     const ActionSelector selector(d, o);
     const Decision a = selector.decide(behaviors(p), Point{8, 50});

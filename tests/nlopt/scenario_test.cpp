@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "intervote/error.hpp"
+#include "intervote/io/scenario.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
 #include "intervote/nlopt/scenario.hpp"
 
@@ -27,9 +28,9 @@ std::string scenario(const std::string& restriction) {
 }
 
 ScenarioReader reader() {
-  ScenarioReader r;
-  intervote::nlopt::add_nlopt_restrictions(r);
-  return r;
+  intervote::Registry r = intervote::core_registry();
+  intervote::nlopt::register_kinds(r);
+  return ScenarioReader(std::move(r));
 }
 
 TEST(ScenarioWhere, ReadsAPredicateRestriction) {

@@ -5,11 +5,12 @@
 #include <cmath>
 #include <string>
 
-#include "intervote/pipeline/action_selector.hpp"
-#include "intervote/restriction/box_restriction.hpp"
-#include "intervote/nlopt/consensus.hpp"
+#include "intervote/io/registry.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
+#include "intervote/pipeline/action_selector.hpp"
 #include "intervote/random.hpp"
+#include "intervote/restriction/box_restriction.hpp"
+#include "nlopt_support.hpp"
 #ifdef INTERVOTE_TEST_CGAL
 #include "intervote/cgal/polygon_restriction.hpp"
 #endif
@@ -84,9 +85,7 @@ TEST(SelectionProperty, EveryActionSatisfiesEveryRestriction) {
     const Point current{rng.uniform(0, 20), rng.uniform(0, 360)};
     for (const char* m : methods) {
       Options o;
-      o.select.method = m;
-      if (std::string(m) == "consensus")
-        o.select.custom = std::make_shared<const nlopt::ConsensusSelector>();
+      o.select.method = nltest::nlopt_registry().make_selector(m);
       o.vote.seed = static_cast<std::uint64_t>(trial);
       const Decision dec = ActionSelector(d, o).decide(behaviors, current);
       SCOPED_TRACE("trial " + std::to_string(trial) + " selector " + m);

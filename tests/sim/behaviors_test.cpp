@@ -7,10 +7,11 @@
 #include <memory>
 #include <numbers>
 
-#include "intervote/restriction/box_restriction.hpp"
+#include "intervote/arbiter/arbiter.hpp"
 #include "intervote/error.hpp"
 #include "intervote/pipeline/propose.hpp"
 #include "intervote/random.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/sim/behaviors.hpp"
 #include "intervote/sim/config.hpp"
 #include "intervote/sim/method.hpp"
@@ -245,12 +246,12 @@ TEST(sim_behaviors, MethodsAreThePresetsOfTable2) {
   EXPECT_EQ(mb.options.indifference, Indifference::domain);
   EXPECT_EQ(mb.options.before, BeforeVote::median);
   EXPECT_EQ(ma.options.before, BeforeVote::none);
-  EXPECT_EQ(ma.options.select.method, "median");
-  EXPECT_EQ(oo.options.select.method, "normal-current");
+  EXPECT_EQ(ma.options.select.method->name(), "median");
+  EXPECT_EQ(oo.options.select.method->name(), "normal-current");
   for (const Method* m : {&n1, &n2, &pr, &mb, &ma, &oo}) {
     EXPECT_EQ(m->restriction, intervote::sim::RestrictionForm::box);
     EXPECT_EQ(m->options.preference.measure, intervote::Measure::dissemblance);
-    EXPECT_EQ(m->options.vote.rule, "inverse-borda");
+    EXPECT_EQ(m->options.vote.rule->name(), "inverse-borda");
   }
   for (const char* base : {"median-before", "median-after", "one-of-result"}) {
     const Method e = method_by_name(std::string("exact-") + base);
@@ -262,9 +263,16 @@ TEST(sim_behaviors, MethodsAreThePresetsOfTable2) {
   // The non-voting baselines: median-after's interval proposals, decided by an arbiter.
   for (const char* base : {"priority", "fusion", "context-steering", "damn"}) {
     const Method b = method_by_name(base);
-    EXPECT_EQ(b.options.baseline, base);
+    ASSERT_NE(b.options.baseline, nullptr);
+    EXPECT_EQ(b.options.baseline->name(), base);
     EXPECT_EQ(b.options.alternatives, intervote::AlternativeForm::intervals);
+    EXPECT_EQ(to_json(b).at("baseline"), base);  // at the simulator's defaults: by name
   }
+  // priority ranks the simulator's behaviours: avoidance over goal over inertia over speed.
+  EXPECT_EQ(method_by_name("priority").options.baseline->parameters(),
+            (intervote::Parameters{{"order", intervote::sim::priority_order()}}));
+  EXPECT_EQ(intervote::sim::priority_order(),
+            (std::vector<std::string>{"AvoidObstacle", "TowardGoal", "Inertia", "GoFast"}));
   EXPECT_EQ(intervote::sim::builtin_method_names().size(), 13u);
   EXPECT_EQ(intervote::sim::paper_method_names().size(), 6u);
   try {

@@ -5,7 +5,9 @@
 
 #include <string>
 
+#include "intervote/arbiter/arbiter.hpp"
 #include "intervote/error.hpp"
+#include "intervote/sim/behaviors.hpp"
 #include "intervote/sim/config.hpp"
 #include "intervote/sim/method.hpp"
 
@@ -123,9 +125,11 @@ TEST(sim_method, WrittenMethodOverridesItsPreset) {
     "vote": {"ties": "min", "tiebreak": "first"}, "split": "whole", "agenda_cap": 50})"));
   EXPECT_EQ(m.name, "exact-uniform");
   EXPECT_EQ(m.restriction, intervote::sim::RestrictionForm::exact);
-  EXPECT_EQ(m.options.select.method, "uniform");
+  EXPECT_EQ(m.options.select.method->name(), "uniform");
   EXPECT_EQ(m.options.preference.measure, intervote::Measure::hausdorff);
-  EXPECT_EQ(m.options.vote.ties, intervote::Ties::min);
+  EXPECT_EQ(m.options.vote.rule->name(), "inverse-borda");
+  EXPECT_EQ(m.options.vote.rule->parameters(),
+            (intervote::Parameters{{"ties", std::string("min")}}));
   EXPECT_EQ(m.options.vote.tiebreak, intervote::TieBreak::first);
   EXPECT_EQ(m.options.split, intervote::SplitPolicy::whole);
   EXPECT_EQ(m.options.agenda_cap, 50u);
@@ -144,7 +148,7 @@ TEST(sim_method, WrittenMethodOverridesItsPreset) {
   const Method rules = read_method(json::parse(
       R"({"name": "schulze-best", "preset": "median-after",
           "vote": {"rule": "schulze", "clones": "best"}, "fallback": true})"));
-  EXPECT_EQ(rules.options.vote.rule, "schulze");
+  EXPECT_EQ(rules.options.vote.rule->name(), "schulze");
   EXPECT_EQ(rules.options.vote.clones, intervote::Clones::best);
   EXPECT_TRUE(rules.options.fallback);
   EXPECT_EQ(to_json(read_method(json(to_json(rules)))), to_json(rules));
@@ -154,13 +158,30 @@ TEST(sim_method, WrittenMethodOverridesItsPreset) {
   EXPECT_EQ(bare.restriction, intervote::sim::RestrictionForm::box);
 }
 
+// A written method's "baseline": "priority" ranks the simulator's behaviours as the built-in one
+// does; another order is a parameter, written back as {"name", "order"}.
+TEST(sim_method, BaselinesTakeTheSimulatorsDefaults) {
+  const Method p = read_method(json::parse(R"({"name": "p", "baseline": "priority"})"));
+  EXPECT_EQ(p.options.baseline->parameters().texts("order"), intervote::sim::priority_order());
+  EXPECT_EQ(to_json(p).at("baseline"), "priority");
+  const Method q = read_method(
+      json::parse(R"({"name": "q", "preset": "priority", "baseline": {"order": ["GoFast"]}})"));
+  EXPECT_EQ(q.options.baseline->parameters().texts("order"), std::vector<std::string>{"GoFast"});
+  EXPECT_EQ(to_json(q).at("baseline").dump(), R"({"name":"priority","order":["GoFast"]})");
+  EXPECT_EQ(to_json(read_method(json(to_json(q)))), to_json(q));
+  EXPECT_EQ(to_json(read_method(json::parse(R"({"name": "v", "preset": "priority",
+                                                "baseline": ""})")))
+                .at("baseline"),
+            "");
+}
+
 TEST(sim_method, ListsMixNamesAndObjectsAndRoundTrip) {
   const auto ms = read_methods(json::parse(
       R"(["no-indiff-2", {"name": "sharp", "preset": "one-of-result", "select": {"sigma": 0.02}}])"));
   ASSERT_EQ(ms.size(), 2u);
   EXPECT_EQ(ms[0].name, "no-indiff-2");
-  EXPECT_EQ(ms[1].options.select.sigma, 0.02);
-  EXPECT_EQ(ms[1].options.select.method, "normal-current");
+  EXPECT_EQ(ms[1].options.select.method->name(), "normal-current");
+  EXPECT_EQ(ms[1].options.select.method->parameters().number("sigma"), 0.02);
   for (const std::string& name : intervote::sim::builtin_method_names()) {
     const Method m = intervote::sim::method_by_name(name);
     EXPECT_EQ(to_json(read_method(json(to_json(m)))), to_json(m)) << name;

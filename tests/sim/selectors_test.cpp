@@ -25,9 +25,9 @@ using intervote::sim::read_methods;
 using nlohmann::json;
 
 ScenarioReader nlopt_reader() {
-  ScenarioReader reader;
-  intervote::nlopt::add_nlopt_selectors(reader);
-  return reader;
+  intervote::Registry registry = intervote::core_registry();
+  intervote::nlopt::register_kinds(registry);
+  return ScenarioReader(std::move(registry));
 }
 
 json selectors_config() {
@@ -53,7 +53,7 @@ TEST(sim_selectors, TheConfigVariesOnlyTheSelectorOfMedianAfter) {
   const json base = without_selector(method_by_name("median-after"));
   for (const Method& m : methods) {
     SCOPED_TRACE(m.name);
-    selectors.insert(m.options.select.method);
+    selectors.insert(std::string(m.options.select.method->name()));
     EXPECT_EQ(without_selector(m), base);
     // The record reads back to the same method, through the same reader.
     EXPECT_EQ(to_json(read_method(json::parse(to_json(m).dump()), "m", nlopt_reader())),
@@ -69,8 +69,8 @@ TEST(sim_selectors, ConsensusDecidesEveryStepOfAnEpisode) {
   const Method m = read_method(
       json::parse(R"({"name": "c", "preset": "median-after", "select": {"method": "consensus"}})"),
       "method", nlopt_reader());
-  ASSERT_NE(m.options.select.custom, nullptr);
-  EXPECT_EQ(m.options.select.custom->name(), "consensus");
+  ASSERT_NE(m.options.select.method, nullptr);
+  EXPECT_EQ(m.options.select.method->name(), "consensus");
   const intervote::sim::SimConfig c;
   std::size_t moves = 0;
   const intervote::sim::StepObserver count = [&](const intervote::sim::StepRecord& r) {

@@ -8,9 +8,12 @@
 #include <set>
 #include <thread>
 
+#include "intervote/error.hpp"
+#include "intervote/io/registry.hpp"
 #include "intervote/pipeline/action_selector.hpp"
 #include "intervote/restriction/box_restriction.hpp"
-#include "intervote/error.hpp"
+#include "intervote/select/point_selectors.hpp"
+#include "intervote/vote/inverse_borda.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -65,9 +68,9 @@ Options scenario_options() {
   Options o;
   o.preference.measure = intervote::Measure::hausdorff;
   o.preference.combine = intervote::Combine::sum;
-  o.vote.ties = intervote::Ties::average;
+  o.vote.rule = std::make_shared<const intervote::InverseBorda>(intervote::Ties::average);
   o.vote.tiebreak = intervote::TieBreak::first;
-  o.select.method = "median";
+  o.select.method = std::make_shared<const intervote::MedianSelector>();
   return o;
 }
 
@@ -136,10 +139,10 @@ TEST(ActionSelector, ScenarioByHand) {
 TEST(ActionSelector, ScenarioWithMinTies) {
   // min ties: GoFast gives 1, 2, 2; scores 1+3+3 = 7, 2+1+2 = 5, 2+2+1 = 5.
   Options o = scenario_options();
-  o.vote.ties = intervote::Ties::min;
+  o.vote.rule = std::make_shared<const intervote::InverseBorda>(intervote::Ties::min);
   EXPECT_EQ(ActionSelector(kMotion, o).decide(scenario()).scores, (std::vector<double>{7, 5, 5}));
   // dense: the same here (no position is skipped after the tie ends the ballot).
-  o.vote.ties = intervote::Ties::dense;
+  o.vote.rule = std::make_shared<const intervote::InverseBorda>(intervote::Ties::dense);
   EXPECT_EQ(ActionSelector(kMotion, o).decide(scenario()).scores, (std::vector<double>{7, 5, 5}));
 }
 
@@ -168,7 +171,7 @@ TEST(ActionSelector, SameSeedSameDecision) {
        {"median", "uniform", "normal-current", "closest-current", "proposer"}) {
     Options o = scenario_options();
     o.vote.tiebreak = intervote::TieBreak::random;
-    o.select.method = method;
+    o.select.method = intervote::core_registry().make_selector(method);
     o.vote.seed = 42;
     const ActionSelector selector(kMotion, o);
     const Point current{1, 25};
@@ -184,7 +187,7 @@ TEST(ActionSelector, SameSeedSameDecision) {
 TEST(ActionSelector, SameDecisionFromSeveralThreads) {
   Options o = scenario_options();
   o.vote.tiebreak = intervote::TieBreak::random;
-  o.select.method = "normal-current";
+  o.select.method = std::make_shared<const intervote::NormalCurrentSelector>();
   const ActionSelector selector(kMotion, o);
   const std::vector<Behavior> bs = scenario();
   const Point current{1, 25};
@@ -220,7 +223,7 @@ TEST(ActionSelector, RandomTieBreakChoosesAmongTheTiedBySeed) {
 
 TEST(ActionSelector, UniformSelectionVariesWithTheSeedAndStaysInTheWinner) {
   Options o = scenario_options();
-  o.select.method = "uniform";
+  o.select.method = std::make_shared<const intervote::UniformSelector>();
   const ActionSelector selector(kMotion, o);
   std::set<double> headings;
   for (std::uint64_t seed = 0; seed < 32; ++seed) {
@@ -327,12 +330,12 @@ TEST(ActionSelector, BadInputThrowsInputError) {
   EXPECT_THROW(alt(kMotion, {{"speed", {2, 1}}}), InputError);
   EXPECT_THROW(alt(kMotion, {{"turn", {0, 1}}}), InputError);
   EXPECT_THROW(alt(kMotion, {{"speed", {0, 3.5}}}), InputError);
-  // Unknown selector or rule.
+  // No selector or rule.
   Options o = scenario_options();
-  o.select.method = "telepathy";
+  o.select.method = nullptr;
   EXPECT_THROW(ActionSelector(kMotion, o), InputError);
   o = scenario_options();
-  o.vote.rule = "dictator";
+  o.vote.rule = nullptr;
   EXPECT_THROW(ActionSelector(kMotion, o), InputError);
   // indifference "current" without a current value.
   o = scenario_options();
@@ -358,7 +361,12 @@ TEST(Presets, TheSixMethods) {
   EXPECT_EQ(intervote::preset("no-indiff-1").alternatives, intervote::AlternativeForm::discrete);
   EXPECT_EQ(intervote::preset("product").indifference, intervote::Indifference::joker);
   EXPECT_EQ(intervote::preset("median-before").before, intervote::BeforeVote::median);
-  EXPECT_EQ(intervote::preset("one-of-result").select.method, "normal-current");
+  const auto one_of_result = intervote::preset("one-of-result").select.method;
+  EXPECT_EQ(one_of_result->name(), "normal-current");
+  EXPECT_EQ(one_of_result->parameters(),
+            (intervote::Parameters{{"sigma", 0.1}, {"budget", std::int64_t{1000}}}));
+  EXPECT_EQ(intervote::preset("median-after").select.method->name(), "median");
+  EXPECT_EQ(intervote::preset("median-after").vote.rule->name(), "inverse-borda");
   EXPECT_THROW(intervote::preset("median-during"), InputError);
 }
 

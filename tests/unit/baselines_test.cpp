@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "intervote/pipeline/action_selector.hpp"
 #include "intervote/arbiter/arbiters.hpp"
-#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/error.hpp"
-#include "intervote/random.hpp"
 #include "intervote/io/scenario.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/random.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 
 namespace {
 
@@ -50,14 +50,17 @@ TEST(Baselines, FusionAveragesTheWishes) {
 // leave nothing ([6, 10]) is subsumed (median of [0, 4]: 2).
 TEST(Baselines, PriorityNarrowsInOrder) {
   const auto d = line();
+  const PriorityArbiter avoid_first({"Avoid", "GoFast"});
   const std::vector<Behavior> b{wants(*d, "GoFast", {{"x", {3, 10}}}),
                                 wants(*d, "AvoidObstacle#1", {{"x", {0, 4}}})};
-  EXPECT_EQ(PriorityArbiter{}.decide(d, b, std::nullopt), (Point{3.5}));
+  EXPECT_EQ(avoid_first.decide(d, b, std::nullopt), (Point{3.5}));
   const std::vector<Behavior> c{wants(*d, "GoFast", {{"x", {6, 10}}}),
                                 wants(*d, "AvoidObstacle#1", {{"x", {0, 4}}})};
-  EXPECT_EQ(PriorityArbiter{}.decide(d, c, std::nullopt), (Point{2}));
-  // Another order: speed first.
+  EXPECT_EQ(avoid_first.decide(d, c, std::nullopt), (Point{2}));
+  // Another order: speed first; without one, input order (GoFast first here too).
   EXPECT_EQ(PriorityArbiter({"GoFast"}).decide(d, c, std::nullopt), (Point{8}));
+  EXPECT_EQ(PriorityArbiter{}.decide(d, c, std::nullopt), (Point{8}));
+  EXPECT_THROW(PriorityArbiter({""}), InputError);
 }
 
 // 32 heading slots (11.25 degrees): the wish 90 is slot 8; headings [80, 100] forbidden make it
@@ -106,8 +109,9 @@ TEST(Baselines, ActionsAreAdmittedAndLockedWhenNothingIs) {
         all.push_back(b.back().restrictions.back());
       }
     }
-    for (std::string_view name : arbiter_names()) {
-      const auto x = make_arbiter(name)->decide(d, b, Point{1, 0});
+    for (const ArbiterEntry& e : core_registry().arbiters.entries()) {
+      const std::string& name = e.name;
+      const auto x = core_registry().make_arbiter(name)->decide(d, b, Point{1, 0});
       ASSERT_TRUE(x.has_value()) << name;  // forbidding boxes never covers the whole domain
       ++actions;
       for (const RestrictionPtr& r : all)
@@ -120,8 +124,9 @@ TEST(Baselines, ActionsAreAdmittedAndLockedWhenNothingIs) {
        {},
        {BoxRestriction::from_bounds(d, {{"speed", {0, 3}}}, Mode::keep),
         BoxRestriction::from_bounds(d, {{"speed", {-1, 4}}}, Mode::forbid)}}};
-  for (std::string_view name : arbiter_names())
-    EXPECT_FALSE(make_arbiter(name)->decide(d, none, std::nullopt).has_value()) << name;
+  for (const ArbiterEntry& e : core_registry().arbiters.entries())
+    EXPECT_FALSE(core_registry().make_arbiter(e.name)->decide(d, none, std::nullopt).has_value())
+        << e.name;
 }
 
 // In a scenario: "baseline" replaces the vote, and the output says which.
@@ -138,6 +143,40 @@ TEST(Baselines, FromAScenario) {
   EXPECT_THROW(ScenarioReader{}.parse(R"({"domain": [{"name": "x", "min": 0, "max": 1}],
       "baseline": "potential", "behaviors": []})"),
                InputError);
+}
+
+// A baseline's parameters in a scenario: {"name", parameters}; priority's order and the others'
+// constructor checks, errors naming the key.
+TEST(Baselines, ParametersFromAScenario) {
+  const std::string head = R"({"domain": [{"name": "x", "min": 0, "max": 10}],
+    "behaviors": [{"name": "GoFast", "propose": {"x": [6, 10]}},
+                  {"name": "Avoid", "propose": {"x": [0, 4]}}], "baseline": )";
+  auto decide = [&](const std::string& baseline) {
+    const Scenario s = ScenarioReader{}.parse(head + baseline + "}");
+    return ActionSelector(s.domain, s.options).decide(s.behaviors, s.current).action;
+  };
+  EXPECT_EQ(decide(R"("priority")"), (Point{8}));  // input order: GoFast first
+  EXPECT_EQ(decide(R"({"name": "priority", "order": ["Avoid"]})"), (Point{2}));
+  const Scenario s = ScenarioReader{}.parse(head + R"({"name": "damn", "slots": 64})" + "}");
+  EXPECT_EQ(s.options.baseline->parameters(),
+            (Parameters{{"slots", std::int64_t{64}}, {"spread", 4.0}}));
+  auto error = [&](const std::string& baseline) {
+    try {
+      ScenarioReader{}.parse(head + baseline + "}");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error(R"({"name": "damn", "slots": 1})"), "baseline.slots: must be in [2, 1e6]");
+  EXPECT_EQ(error(R"({"name": "priority", "order": [""]})"),
+            "baseline.order: entries must not be empty");
+  EXPECT_EQ(error(R"({"name": "priority", "order": "Avoid"})"),
+            "baseline.order: expected an array, got string");
+  EXPECT_EQ(error(R"({"name": "fusion", "slot": 3})"),
+            "baseline.slot: unknown key (expected one of: name, order, slots, spread)");
+  EXPECT_EQ(error(R"("potential")"),
+            "baseline: unknown baseline 'potential' (priority, fusion, context-steering, damn)");
 }
 
 }  // namespace

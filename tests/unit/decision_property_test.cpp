@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "intervote/io/registry.hpp"
 #include "intervote/pipeline/action_selector.hpp"
 #include "property_support.hpp"
 
@@ -56,7 +57,7 @@ TEST(Property, RandomDecisions) {
       bs.push_back(std::move(beh));
     }
     Options o;
-    o.select.method = selectors[g.integer(0, 4)];
+    o.select.method = intervote::core_registry().make_selector(selectors[g.integer(0, 4)]);
     o.split = splits[g.integer(0, 3)];
     o.preference.measure = measures[g.integer(0, 2)];
     o.preference.scale = g.chance(0.3) ? intervote::Scale::pair : intervote::Scale::domain;

@@ -4,8 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "intervote/error.hpp"
-#include "intervote/vote/inverse_borda.hpp"
+#include "intervote/io/registry.hpp"
 #include "intervote/random.hpp"
+#include "intervote/vote/inverse_borda.hpp"
 #include "intervote/vote/tie_break.hpp"
 
 namespace {
@@ -70,12 +71,14 @@ TEST(InverseBorda, MalformedBallotsThrow) {
   EXPECT_THROW(InverseBorda().scores({{{{0}}}}, 2), intervote::InputError);
 }
 
-TEST(VotingRule, Factory) {
-  auto r = intervote::make_voting_rule("inverse-borda", Ties::min, 0.1);
+// By name from the registry, the tie policy a parameter; the rule describes itself back.
+TEST(VotingRule, FromTheRegistry) {
+  const intervote::Registry& registry = intervote::core_registry();
+  auto r = registry.make_rule("inverse-borda", {{"ties", std::string("min")}});
   EXPECT_EQ(r->name(), "inverse-borda");
+  EXPECT_EQ(r->parameters(), (intervote::Parameters{{"ties", std::string("min")}}));
   EXPECT_EQ(r->scores({{{{0}, {1, 2}, {3}}}}, 4), (Scores{1, 2, 2, 4}));
-  EXPECT_THROW(intervote::make_voting_rule("plurality-of-one", Ties::min, 0.1),
-               intervote::InputError);
+  EXPECT_THROW(registry.make_rule("plurality-of-one"), intervote::InputError);
   EXPECT_EQ(intervote::parse_ties("dense", "f"), Ties::dense);
   EXPECT_THROW(intervote::parse_ties("max", "f"), intervote::InputError);
 }

@@ -6,10 +6,11 @@
 #include <numbers>
 
 #include "intervote/pipeline/action_selector.hpp"
-#include "intervote/region/box_region.hpp"
-#include "intervote/restriction/box_restriction.hpp"
-#include "intervote/region/paved_region.hpp"
 #include "intervote/random.hpp"
+#include "intervote/region/box_region.hpp"
+#include "intervote/region/paved_region.hpp"
+#include "intervote/restriction/box_restriction.hpp"
+#include "intervote/select/point_selectors.hpp"
 
 namespace {
 
@@ -175,7 +176,7 @@ TEST(PavedRegion, DecisionWithADiscRestriction) {
   const auto d = plane();
   Options o;
   o.vote.tiebreak = TieBreak::first;
-  o.select.method = "closest-current";
+  o.select.method = std::make_shared<const intervote::ClosestCurrentSelector>();
   ActionSelector selector(d, o);
   // A proposes the whole square; B keeps the disc of radius 1 around (1, 0).
   const std::vector<Behavior> behaviors{

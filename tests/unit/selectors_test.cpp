@@ -8,6 +8,7 @@
 #include <set>
 
 #include "intervote/error.hpp"
+#include "intervote/io/registry.hpp"
 #include "intervote/random.hpp"
 #include "intervote/region/box_region.hpp"
 #include "intervote/restriction/box_restriction.hpp"
@@ -264,32 +265,32 @@ TEST(ProposerSelector, NoProposalFallsBackToTheMedian) {
   EXPECT_EQ(f.select(intervote::ProposerSelector{}), (Point{1, 2}));
 }
 
-// ---- factory ------------------------------------------------------------------------------------
+// ---- registry -----------------------------------------------------------------------------------
 
-TEST(MakePointSelector, NamesAndErrors) {
-  for (auto name : intervote::point_selector_names()) {
-    intervote::SelectOptions o;
-    o.method = std::string(name);
-    const auto s = intervote::make_point_selector(o);
-    EXPECT_EQ(s->name(), name);
+TEST(RegistrySelectors, NamesAndErrors) {
+  const intervote::Registry& registry = intervote::core_registry();
+  for (const intervote::SelectorEntry& e : registry.selectors.entries()) {
+    const auto s = registry.make_selector(e.name);
+    EXPECT_EQ(s->name(), e.name);
     // Every selector gives a point of the ring.
     const Fixture f(kSquare, kRingBoxes, Point{5, 5},
                     {Alternative::from_bounds(*kSquare, {{"x", {4, 6}}, {"y", {4, 6}}})});
     for (std::uint64_t seed = 0; seed < 20; ++seed) {
       const auto p = f.select(*s, seed);
-      ASSERT_TRUE(p.has_value()) << name;
-      EXPECT_TRUE(f.region.contains(*p)) << name;
+      ASSERT_TRUE(p.has_value()) << e.name;
+      EXPECT_TRUE(f.region.contains(*p)) << e.name;
     }
   }
-  intervote::SelectOptions bad;
-  bad.method = "oracle";
-  EXPECT_THROW(intervote::make_point_selector(bad), intervote::InputError);
-  bad.method = "normal-current";
-  bad.sigma = 0;
-  EXPECT_THROW(intervote::make_point_selector(bad), intervote::InputError);
-  bad.sigma = 0.1;
-  bad.budget = 0;
-  EXPECT_THROW(intervote::make_point_selector(bad), intervote::InputError);
+  EXPECT_THROW(registry.make_selector("oracle"), intervote::InputError);
+  EXPECT_THROW(registry.make_selector("normal-current", {{"sigma", 0.0}}), intervote::InputError);
+  EXPECT_THROW(registry.make_selector("normal-current", {{"budget", std::int64_t{0}}}),
+               intervote::InputError);
+  EXPECT_THROW(intervote::NormalCurrentSelector(0.1, 0), intervote::InputError);
+  EXPECT_THROW(intervote::ChebyshevSelector(0), intervote::InputError);
+  // A selector describes itself by the parameters the registry builds it from.
+  const auto n = registry.make_selector("normal-current", {{"sigma", 0.02}});
+  EXPECT_EQ(n->parameters(),
+            (intervote::Parameters{{"sigma", 0.02}, {"budget", std::int64_t{1000}}}));
 }
 
 }  // namespace

@@ -5,9 +5,9 @@
 
 #include <memory>
 
+#include "intervote/error.hpp"
 #include "intervote/pipeline/action_selector.hpp"
 #include "intervote/restriction/box_restriction.hpp"
-#include "intervote/error.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -45,9 +45,7 @@ Options default_options() {
   Options o;
   o.preference.measure = intervote::Measure::hausdorff;
   o.preference.combine = intervote::Combine::sum;
-  o.vote.ties = intervote::Ties::average;
   o.vote.tiebreak = intervote::TieBreak::first;
-  o.select.method = "median";
   return o;
 }
 

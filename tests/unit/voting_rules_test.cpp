@@ -6,7 +6,9 @@
 #include <string>
 
 #include "intervote/error.hpp"
+#include "intervote/io/registry.hpp"
 #include "intervote/random.hpp"
+#include "intervote/vote/approval_voting.hpp"
 #include "intervote/vote/voting_rule.hpp"
 
 namespace {
@@ -23,8 +25,13 @@ void add(std::vector<Ballot>& out, int k, const std::string& order) {
     out.push_back(b);
 }
 
-Scores scores(std::string_view rule, const std::vector<Ballot>& ballots, std::size_t n) {
-  return make_voting_rule(rule, Ties::average, 0.1)->scores(ballots, n);
+// The registry's rule `name` (its defaults overlaid with `p`).
+std::shared_ptr<const VotingRule> rule(std::string_view name, const Parameters& p = {}) {
+  return core_registry().make_rule(name, p);
+}
+
+Scores scores(std::string_view name, const std::vector<Ballot>& ballots, std::size_t n) {
+  return rule(name)->scores(ballots, n);
 }
 
 // Three ballots A > B > C and two B > C > A: A is the Condorcet winner (3 to 2 against each),
@@ -112,16 +119,16 @@ TEST(VotingRules, ApprovalAndRangeReadTheMeasures) {
   const std::vector<std::vector<double>> m{{0, 0.05, 0.3}, {0.2, 0.1, 0}};
   const std::vector<Ballot> b{{{{0}, {1}, {2}}}, {{{2}, {1}, {0}}}};
   const Profile p{b, 3, &m};
-  EXPECT_EQ(make_voting_rule("approval", Ties::average, 0.1)->scores(p), (Scores{1, 2, 1}));
-  EXPECT_EQ(make_voting_rule("approval", Ties::average, 0.0)->scores(p), (Scores{1, 0, 1}));
-  const Scores r = make_voting_rule("range", Ties::average, 0.1)->scores(p);
+  EXPECT_EQ(rule("approval")->scores(p), (Scores{1, 2, 1}));
+  EXPECT_EQ(rule("approval", {{"approval", 0.0}})->scores(p), (Scores{1, 0, 1}));
+  const Scores r = rule("range")->scores(p);
   EXPECT_DOUBLE_EQ(r[0], 1.0);
   EXPECT_DOUBLE_EQ(r[1], 1.0 / 6 + 0.5);
   EXPECT_DOUBLE_EQ(r[2], 1.0);
-  EXPECT_TRUE(make_voting_rule("range", Ties::average, 0.1)->lower_wins());
+  EXPECT_TRUE(rule("range")->lower_wins());
   // Without measures (explicit ballots) they refuse, naming the rule's field.
-  EXPECT_THROW(make_voting_rule("approval", Ties::average, 0.1)->scores(b, 3), InputError);
-  EXPECT_THROW(make_voting_rule("range", Ties::average, 0.1)->scores(b, 3), InputError);
+  EXPECT_THROW(rule("approval")->scores(b, 3), InputError);
+  EXPECT_THROW(rule("range")->scores(b, 3), InputError);
 }
 
 TEST(VotingRules, KemenyRefusesMoreThanItsLimit) {
@@ -138,19 +145,21 @@ TEST(VotingRules, KemenyRefusesMoreThanItsLimit) {
 }
 
 TEST(VotingRules, FactoryAndBallotChecks) {
-  for (std::string_view n : voting_rule_names())
-    EXPECT_EQ(make_voting_rule(n, Ties::average, 0.1)->name(), n);
+  for (const RuleEntry& e : core_registry().rules.entries())
+    EXPECT_EQ(rule(e.name)->name(), e.name);
   try {
-    make_voting_rule("borda", Ties::average, 0.1);
+    rule("borda");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("schulze"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(make_voting_rule("approval", Ties::average, -1), InputError);
+  EXPECT_THROW(rule("approval", {{"approval", -1.0}}), InputError);
+  EXPECT_THROW(ApprovalVoting(-1), InputError);
   // Every rule checks the ballots: twice the same alternative, one missing.
-  for (std::string_view n : voting_rule_names()) {
-    EXPECT_THROW(make_voting_rule(n, Ties::average, 0.1)->scores({{{{0}, {0}}}}, 2), InputError);
-    EXPECT_THROW(make_voting_rule(n, Ties::average, 0.1)->scores({{{{0}}}}, 2), InputError);
+  for (const RuleEntry& e : core_registry().rules.entries()) {
+    const std::string& n = e.name;
+    EXPECT_THROW(rule(n)->scores({{{{0}, {0}}}}, 2), InputError);
+    EXPECT_THROW(rule(n)->scores({{{{0}}}}, 2), InputError);
   }
 }
 
@@ -192,13 +201,13 @@ TEST(VotingRules, CondorcetWinnerProperty) {
     }
     if (!winner) continue;
     ++with_winner;
-    for (std::string_view rule : {"copeland", "schulze", "kemeny", "baldwin", "nanson"}) {
-      const auto r = make_voting_rule(rule, Ties::average, 0.1);
+    for (std::string_view name : {"copeland", "schulze", "kemeny", "baldwin", "nanson"}) {
+      const auto r = rule(name);
       const Scores s = r->scores(b, n);
       for (std::size_t y = 0; y < n; ++y) {
         if (y == *winner) continue;
         EXPECT_TRUE(r->lower_wins() ? s[*winner] < s[y] : s[*winner] > s[y])
-            << rule << " trial " << trial;
+            << name << " trial " << trial;
       }
     }
     const Scores borda = scores("inverse-borda", b, n);

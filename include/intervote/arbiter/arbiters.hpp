@@ -1,25 +1,40 @@
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "intervote/arbiter/arbiter.hpp"
+#include "intervote/error.hpp"
 
 namespace intervote {
+
+namespace detail {
+// `slots` as a count, or InputError on "slots" outside [least, 1e6].
+inline std::size_t check_slots(std::int64_t slots, std::int64_t least) {
+  if (slots < least || slots > 1000000)
+    throw InputError("slots", "must be in [" + std::to_string(least) + ", 1e6]");
+  return static_cast<std::size_t>(slots);
+}
+}  // namespace detail
 
 // Subsumption-style arbitration by a fixed order of behaviours (Brooks 1986): behaviours whose
 // name starts with an entry of `order` come first, in that order (the others after, in input
 // order). Starting from the actions every restriction admits, each behaviour in turn narrows the
 // set to its wish where that leaves something (a higher behaviour decides the components it
 // cares about, a lower one only refines what is left); the action is the median of what remains.
-// Default order: avoidance over goal over speed.
+// The order names the caller's behaviours (the simulator's: avoidance over goal over speed);
+// empty, the default: input order. Throws InputError on "order" for an empty entry.
 class PriorityArbiter final : public Arbiter {
  public:
-  explicit PriorityArbiter(std::vector<std::string> order = {"Avoid", "TowardGoal", "Inertia",
-                                                             "GoFast"})
-      : order_(std::move(order)) {}
+  explicit PriorityArbiter(std::vector<std::string> order = {}) : order_(std::move(order)) {
+    for (const std::string& prefix : order_)
+      if (prefix.empty()) throw InputError("order", "entries must not be empty");
+  }
   std::string_view name() const override { return "priority"; }
+  Parameters parameters() const override { return {{"order", order_}}; }
   std::optional<Point> decide(const std::shared_ptr<const Domain>& domain,
                               const std::vector<Behavior>& behaviors,
                               const std::optional<Point>& current) const override;
@@ -47,8 +62,12 @@ class FusionArbiter final : public Arbiter {
 // neighbours; the admitted action nearest the result is taken.
 class ContextSteeringArbiter final : public Arbiter {
  public:
-  explicit ContextSteeringArbiter(std::size_t slots = 32) : slots_(slots) {}
+  // Throws InputError on "slots" unless it is in [3, 1e6].
+  static constexpr std::int64_t kDefaultSlots = 32;
+  explicit ContextSteeringArbiter(std::int64_t slots = kDefaultSlots)
+      : slots_(detail::check_slots(slots, 3)) {}
   std::string_view name() const override { return "context-steering"; }
+  Parameters parameters() const override { return {{"slots", static_cast<std::int64_t>(slots_)}}; }
   std::optional<Point> decide(const std::shared_ptr<const Domain>& domain,
                               const std::vector<Behavior>& behaviors,
                               const std::optional<Point>& current) const override;
@@ -64,9 +83,19 @@ class ContextSteeringArbiter final : public Arbiter {
 // admitted action nearest that point.
 class DamnArbiter final : public Arbiter {
  public:
-  explicit DamnArbiter(std::size_t slots = 32, double spread = 4)
-      : slots_(slots), spread_(spread) {}
+  // Throws InputError on "slots" unless it is in [2, 1e6], on "spread" unless it is a positive
+  // finite number.
+  static constexpr std::int64_t kDefaultSlots = 32;
+  static constexpr double kDefaultSpread = 4;
+  explicit DamnArbiter(std::int64_t slots = kDefaultSlots, double spread = kDefaultSpread)
+      : slots_(detail::check_slots(slots, 2)), spread_(spread) {
+    if (!(spread > 0) || !std::isfinite(spread))
+      throw InputError("spread", "must be a positive number");
+  }
   std::string_view name() const override { return "damn"; }
+  Parameters parameters() const override {
+    return {{"slots", static_cast<std::int64_t>(slots_)}, {"spread", spread_}};
+  }
   std::optional<Point> decide(const std::shared_ptr<const Domain>& domain,
                               const std::vector<Behavior>& behaviors,
                               const std::optional<Point>& current) const override;

@@ -2,13 +2,14 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "intervote/select/point_selector.hpp"
 #include "intervote/vote/clones.hpp"
 #include "intervote/vote/measure.hpp"
-#include "intervote/select/point_selector.hpp"
 #include "intervote/vote/tie_break.hpp"
 #include "intervote/vote/voting_rule.hpp"
 
@@ -28,16 +29,28 @@ enum class Indifference { domain, current, joker };
 // none, or median: each agenda entry replaced by its median point before the vote.
 enum class BeforeVote { none, median };
 
+class Arbiter;
+
+// The defaults, one shared object each: Inverse Borda with average ties, the median selector.
+std::shared_ptr<const VotingRule> default_voting_rule();
+std::shared_ptr<const PointSelector> default_point_selector();
+
 struct VoteOptions {
-  std::string rule = "inverse-borda";
-  Ties ties = Ties::average;
-  // approval: a behaviour approves the alternatives whose measure is at most this.
-  double approval = 0.1;
+  // The voting rule (vote/*.hpp, or one of the user's): its parameters (ties, approval's
+  // threshold, ...) are its constructor's. ActionSelector refuses a null one.
+  std::shared_ptr<const VotingRule> rule = default_voting_rule();
   // How the pieces of a split proposal vote (clones.hpp); the paper counts every piece.
   Clones clones = Clones::count;
   TieBreak tiebreak = TieBreak::random;
   // Seeds the decision's generator: tie-break and point selection draw from it.
   std::uint64_t seed = 0;
+};
+
+struct SelectOptions {
+  // The point selector (point_selectors.hpp, a solver's such as intervote::nlopt's consensus, or
+  // one of the user's): its parameters (sigma, budget, ...) are its constructor's.
+  // ActionSelector refuses a null one.
+  std::shared_ptr<const PointSelector> method = default_point_selector();
 };
 
 struct Options {
@@ -47,9 +60,9 @@ struct Options {
   SplitPolicy split = SplitPolicy::pieces;
   // An empty agenda selects fallback_point() (soft restrictions relaxed) instead of locking.
   bool fallback = false;
-  // A non-voting baseline (arbiter.hpp: priority, fusion, context-steering, damn) decides
-  // instead of the vote; empty: the vote.
-  std::string baseline;
+  // A non-voting baseline (arbiters.hpp: priority, fusion, context-steering, damn, or one of the
+  // user's) decides instead of the vote; null: the vote.
+  std::shared_ptr<const Arbiter> baseline;
   PreferenceOptions preference;
   VoteOptions vote;
   SelectOptions select;

@@ -6,10 +6,11 @@
 #include <string_view>
 #include <vector>
 
+#include "intervote/parameters.hpp"
 #include "intervote/pipeline/alternative.hpp"
 #include "intervote/pipeline/behavior.hpp"
-#include "intervote/vote/measure.hpp"
 #include "intervote/region/region.hpp"
+#include "intervote/vote/measure.hpp"
 
 namespace intervote {
 
@@ -27,33 +28,16 @@ struct SelectionContext {
   const std::vector<Behavior>& behaviors;  // with their restrictions
 };
 
-class PointSelector;
-
-struct SelectOptions {
-  std::string method = "median";
-  // A selector made elsewhere (a solver's, e.g. intervote::nlopt's consensus): used instead of
-  // `method` when set.
-  std::shared_ptr<const PointSelector> custom;
-  // normal-current: standard deviation as a fraction of each component's width.
-  double sigma = 0.1;
-  // Draws allowed to rejection sampling before the documented fallback.
-  int budget = 1000;
-};
-
 // Turns the winning region into one action, a point inside the exact region (docs/design.md §3.7).
 class PointSelector {
  public:
   virtual ~PointSelector() = default;
   virtual std::string_view name() const = 0;
+  // The selector's parameters as its constructor took them (e.g. sigma = 0.1), by the names a
+  // registry builds it from; none by default.
+  virtual Parameters parameters() const { return {}; }
   // A point of ctx.region, or nullopt if the region is empty.
   virtual std::optional<Point> select(const SelectionContext& ctx, Rng& rng) const = 0;
 };
-
-// median | uniform | normal-current | closest-current | proposer | chebyshev; throws InputError
-// on `field`.
-std::unique_ptr<PointSelector> make_point_selector(const SelectOptions& o,
-                                                   const std::string& field = "select");
-// The names make_point_selector knows.
-std::vector<std::string_view> point_selector_names();
 
 }  // namespace intervote

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <cstdint>
+
+#include "intervote/error.hpp"
 #include "intervote/select/point_selector.hpp"
 
 namespace intervote {
@@ -24,8 +27,16 @@ class UniformSelector final : public PointSelector {
 // otherwise.
 class NormalCurrentSelector final : public PointSelector {
  public:
-  NormalCurrentSelector(double sigma, int budget) : sigma_(sigma), budget_(budget) {}
+  static constexpr double kDefaultSigma = 0.1;
+  static constexpr int kDefaultBudget = 1000;
+  // Throws InputError on "sigma" unless it is a positive finite number, on "budget" unless it
+  // is in [1, 1e9].
+  explicit NormalCurrentSelector(double sigma = kDefaultSigma,
+                                 std::int64_t budget = kDefaultBudget);
   std::string_view name() const override { return "normal-current"; }
+  Parameters parameters() const override {
+    return {{"sigma", sigma_}, {"budget", std::int64_t{budget_}}};
+  }
   std::optional<Point> select(const SelectionContext& ctx, Rng& rng) const override;
 
  private:
@@ -54,8 +65,13 @@ class ProposerSelector final : public PointSelector {
 // equal clearances go to the first candidate. Without restrictions, the median.
 class ChebyshevSelector final : public PointSelector {
  public:
-  explicit ChebyshevSelector(int grid = 9) : grid_(grid) {}
+  // Throws InputError on "grid" unless it is in [1, 100] (grid^n candidates a cell).
+  static constexpr int kDefaultGrid = 9;
+  explicit ChebyshevSelector(std::int64_t grid = kDefaultGrid) : grid_(static_cast<int>(grid)) {
+    if (grid < 1 || grid > 100) throw InputError("grid", "must be in [1, 100]");
+  }
   std::string_view name() const override { return "chebyshev"; }
+  Parameters parameters() const override { return {{"grid", std::int64_t{grid_}}}; }
   std::optional<Point> select(const SelectionContext& ctx, Rng& rng) const override;
 
  private:

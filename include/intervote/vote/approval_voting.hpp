@@ -9,8 +9,11 @@ namespace intervote {
 // most approvals win. Needs the decision's measures (not available to explicit ballots).
 class ApprovalVoting final : public VotingRule {
  public:
-  explicit ApprovalVoting(double threshold) : threshold_(threshold) {}
+  static constexpr double kDefaultThreshold = 0.1;
+  // Throws InputError on "approval" unless threshold is a finite number >= 0.
+  explicit ApprovalVoting(double threshold = kDefaultThreshold);
   std::string_view name() const override { return "approval"; }
+  Parameters parameters() const override { return {{"approval", threshold_}}; }
   bool needs_measures() const override { return true; }
   bool lower_wins() const override { return false; }
 

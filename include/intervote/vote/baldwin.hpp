@@ -12,6 +12,7 @@ class Baldwin final : public VotingRule {
  public:
   explicit Baldwin(Ties ties = Ties::average) : ties_(ties) {}
   std::string_view name() const override { return "baldwin"; }
+  Parameters parameters() const override { return {{"ties", std::string(to_string(ties_))}}; }
   bool lower_wins() const override { return false; }
 
  private:

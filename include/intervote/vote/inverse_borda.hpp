@@ -11,6 +11,7 @@ class InverseBorda final : public VotingRule {
   explicit InverseBorda(Ties ties = Ties::average) : ties_(ties) {}
 
   std::string_view name() const override { return "inverse-borda"; }
+  Parameters parameters() const override { return {{"ties", std::string(to_string(ties_))}}; }
   bool lower_wins() const override { return true; }
   // The points of one ballot restricted to the alternatives with (*live)[a] (the others
   // removed, as elimination rules need; nullptr: all), added to s.

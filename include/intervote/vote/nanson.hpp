@@ -11,6 +11,7 @@ class Nanson final : public VotingRule {
  public:
   explicit Nanson(Ties ties = Ties::average) : ties_(ties) {}
   std::string_view name() const override { return "nanson"; }
+  Parameters parameters() const override { return {{"ties", std::string(to_string(ties_))}}; }
   bool lower_wins() const override { return false; }
 
  private:

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "intervote/parameters.hpp"
 #include "intervote/vote/ballot.hpp"
 
 namespace intervote {
@@ -29,6 +30,9 @@ class VotingRule {
  public:
   virtual ~VotingRule() = default;
   virtual std::string_view name() const = 0;
+  // The rule's parameters as its constructor took them (e.g. ties = average), by the names a
+  // registry builds it from; none by default.
+  virtual Parameters parameters() const { return {}; }
   // One score per alternative. Throws InputError naming the ballot when one does not rank every
   // alternative exactly once, and when the rule needs measures the profile does not have.
   std::vector<double> scores(const Profile& p) const;
@@ -44,15 +48,6 @@ class VotingRule {
   // The scores of checked ballots.
   virtual std::vector<double> tally(const Profile& p) const = 0;
 };
-
-// The rules by name (docs/scenario-format.md): inverse-borda, plurality, approval, range,
-// copeland, schulze, kemeny, baldwin, nanson. `approval` is the approval rule's threshold (a
-// behaviour approves the alternatives whose measure is at most it). Throws InputError on `field`
-// if the name is unknown.
-std::unique_ptr<VotingRule> make_voting_rule(std::string_view name, Ties ties, double approval,
-                                             const std::string& field = "vote.rule");
-// The names make_voting_rule knows.
-std::vector<std::string_view> voting_rule_names();
 
 Ties parse_ties(std::string_view s, const std::string& field);
 std::string_view to_string(Ties t);

@@ -51,8 +51,14 @@ RestrictionPtr read_polygon(const std::shared_ptr<const Domain>& d, const json& 
 
 }  // namespace
 
-void add_cgal_restrictions(ScenarioReader& reader) {
-  reader.add_restriction_kind("polygon", read_polygon);
+void register_kinds(Registry& registry) {
+  registry.restrictions.add(
+      {"polygon",
+       "a simple polygon over two named components, with optional holes, exact (CGAL)",
+       {{"over", "the two component names [x, y]"},
+        {"points", "the vertices [[x, y], ...]"},
+        {"holes", "optional: rings of vertices cut out of it"}},
+       read_polygon});
 }
 
 }  // namespace intervote::cgal

@@ -6,22 +6,26 @@
 
 namespace intervote::nlopt {
 
-void add_nlopt_restrictions(ScenarioReader& reader) {
-  reader.add_restriction_kind(
-      "where",
-      [](const std::shared_ptr<const Domain>& d, const nlohmann::json& spec, bool keep,
-         const std::string& field) -> RestrictionPtr {
-        const std::string text = json_in::string(spec, field);
-        return PredicateRestriction::from_expression(
-            d, text, keep ? PredicateRestriction::Mode::keep : PredicateRestriction::Mode::forbid,
-            field);
-      });
-}
-
-void add_nlopt_selectors(ScenarioReader& reader) {
-  reader.add_point_selector("consensus", [](const SelectOptions&, const std::string&) {
-    return std::make_shared<const ConsensusSelector>();
-  });
+void register_kinds(Registry& registry) {
+  registry.restrictions.add(
+      {"where",
+       "a predicate string over the component names, e.g. \"speed * tan(heading * _pi / 180) < "
+       "10\" (paved, certified)",
+       {},
+       [](const std::shared_ptr<const Domain>& d, const nlohmann::json& spec, bool keep,
+          const std::string& field) -> RestrictionPtr {
+         const std::string text = json_in::string(spec, field);
+         return PredicateRestriction::from_expression(
+             d, text, keep ? PredicateRestriction::Mode::keep : PredicateRestriction::Mode::forbid,
+             field);
+       }});
+  registry.selectors.add({"consensus",
+                          "the region's point minimising the sum of the behaviours' normalised "
+                          "distances to their proposals (NLopt)",
+                          {},
+                          [](const Parameters&) -> std::shared_ptr<const PointSelector> {
+                            return std::make_shared<const ConsensusSelector>();
+                          }});
 }
 
 }  // namespace intervote::nlopt

@@ -6,8 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "intervote/vote/ballot.hpp"
+#include "intervote/io/registry.hpp"
 #include "intervote/pipeline/options.hpp"
+#include "intervote/vote/ballot.hpp"
 
 namespace intervote {
 
@@ -20,7 +21,8 @@ struct BallotFile {
 
 // Reads {"alternatives": [...], "ballots": [[...], ...], "vote": {...}}; a nested list in a
 // ballot is a group of tied alternatives. Every ballot ranks every alternative exactly once.
-BallotFile read_ballot_file(const nlohmann::json& j);
+// The rule comes from `registry`.
+BallotFile read_ballot_file(const nlohmann::json& j, const Registry& registry = core_registry());
 // Scores and winner: {"scores": {"A": 6, ...}, "winner": "B"}.
 nlohmann::ordered_json count_ballot_file(const BallotFile& f);
 

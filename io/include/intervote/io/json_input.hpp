@@ -4,10 +4,13 @@
 #include <initializer_list>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "intervote/error.hpp"
+#include "intervote/geometry/domain.hpp"
 #include "intervote/geometry/interval.hpp"
 
 namespace intervote::json_in {
@@ -18,6 +21,8 @@ namespace intervote::json_in {
 // `j` is an object whose keys are all in `allowed` (an unknown key is an error naming it).
 void expect_object(const nlohmann::json& j, const std::string& field,
                    std::initializer_list<std::string_view> allowed);
+void expect_object(const nlohmann::json& j, const std::string& field,
+                   const std::vector<std::string_view>& allowed);
 void expect_array(const nlohmann::json& j, const std::string& field);
 double number(const nlohmann::json& j, const std::string& field);
 std::uint64_t unsigned_integer(const nlohmann::json& j, const std::string& field);
@@ -25,6 +30,11 @@ std::string string(const nlohmann::json& j, const std::string& field);
 bool boolean(const nlohmann::json& j, const std::string& field);
 // A number v (the degenerate [v, v]) or a pair [lo, hi].
 Interval bounds(const nlohmann::json& j, const std::string& field);
+// {"speed": 1, "heading": [20, 40], "other": "any"}: bounds by component name (an unknown
+// component is an error naming it); with allow_any, components given as "any" are left out.
+std::vector<std::pair<std::string, Interval>> named_bounds(const Domain& d, const nlohmann::json& j,
+                                                           const std::string& field,
+                                                           bool allow_any);
 // The field-path helpers of error.hpp, where the readers use them.
 using intervote::element;
 using intervote::member;

@@ -1,7 +1,5 @@
 #pragma once
 
-#include <functional>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "intervote/io/registry.hpp"
 #include "intervote/pipeline/behavior.hpp"
 #include "intervote/pipeline/decision.hpp"
 #include "intervote/pipeline/options.hpp"
@@ -24,41 +23,34 @@ struct Scenario {
   Options options;
 };
 
-// Reads scenario JSON. Restriction kinds are looked up by their key ("box" in the core); a
-// solver library adds its kinds ("polygon", "where") with add_restriction_kind.
+// Reads scenario JSON. Voting rules, point selectors, baselines and restriction kinds are looked
+// up by name in a registry: the core's by default; a program that knows every solver of its
+// build passes builtin_registry() (intervote/builtins.hpp), a user one with kinds of their own.
 class ScenarioReader {
  public:
-  // Builds the restriction a `{"keep"|"forbid": {KEY: spec}}` entry describes.
-  using RestrictionParser = std::function<RestrictionPtr(
-      const std::shared_ptr<const Domain>& domain, const nlohmann::json& spec, bool keep,
-      const std::string& field)>;
-
-  // Builds a point selector named in "select.method" that the core does not know.
-  using SelectorFactory = std::function<std::shared_ptr<const PointSelector>(
-      const SelectOptions& options, const std::string& field)>;
-
-  ScenarioReader();
-  void add_restriction_kind(std::string key, RestrictionParser parser);
-  void add_point_selector(std::string method, SelectorFactory factory);
+  ScenarioReader();  // core_registry()
+  explicit ScenarioReader(Registry registry);
+  const Registry& registry() const { return *registry_; }
 
   // Throws InputError naming the offending field.
   Scenario read(const nlohmann::json& j) const;
   Scenario parse(std::string_view text) const;
   // The option keys of a scenario (alternatives, indifference, before, split, fallback,
   // agenda_cap, preference, vote, select) found in j, over `base`; other keys are the caller's.
-  // Errors name `field.key` (`key` when field is empty). A select.method registered with
-  // add_point_selector is built here.
+  // Errors name `field.key` (`key` when field is empty). The rule, point selector and baseline
+  // are built from the registry (read_object: a name, or only parameters over base's object).
   Options read_options(const nlohmann::json& j, const std::string& field, Options base) const;
 
  private:
   RestrictionPtr read_restriction(const std::shared_ptr<const Domain>& d, const nlohmann::json& j,
                                   const std::string& field) const;
-  std::map<std::string, RestrictionParser, std::less<>> kinds_;
-  std::map<std::string, SelectorFactory, std::less<>> selectors_;
+  std::shared_ptr<const Registry> registry_;
 };
 
-// Reads {"rule", "ties", "tiebreak", "seed"} over `base` (the keys not given keep its values).
-VoteOptions read_vote_options(const nlohmann::json& j, const std::string& field, VoteOptions base);
+// Reads {"rule", the rules' parameters ("ties", "approval", ...), "tiebreak", "seed", "clones"}
+// over `base` (the keys not given keep its values), the rule from `registry`.
+VoteOptions read_vote_options(const nlohmann::json& j, const std::string& field, VoteOptions base,
+                              const Registry& registry = core_registry());
 
 // The decision as the CLI prints it: agenda, ballots, scores, winner, action, vetoes.
 nlohmann::ordered_json to_json(const Scenario& s, const Decision& d);

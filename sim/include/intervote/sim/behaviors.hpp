@@ -2,10 +2,12 @@
 
 #include <memory>
 #include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
-#include "intervote/pipeline/behavior.hpp"
 #include "intervote/geometry/interval.hpp"
+#include "intervote/pipeline/behavior.hpp"
 #include "intervote/sim/grid.hpp"
 
 namespace intervote::sim {
@@ -32,6 +34,14 @@ struct ObstacleView {
 };
 // The view of cell c from p (p outside the cell's interior).
 ObstacleView view_obstacle(Vec2 p, Cell c);
+
+// The behaviours' names; each AvoidObstacle is followed by its cell: "AvoidObstacle(3,4)".
+inline constexpr std::string_view kGoFast = "GoFast";
+inline constexpr std::string_view kTowardGoal = "TowardGoal";
+inline constexpr std::string_view kInertia = "Inertia";
+inline constexpr std::string_view kAvoidObstacle = "AvoidObstacle";
+// The order the priority baseline ranks them in: avoidance over goal over inertia over speed.
+std::vector<std::string> priority_order();
 
 // The behaviours of one step (§4.1), in this order: GoFast, TowardGoal, Inertia, then one
 // AvoidObstacle per perceived obstacle (in the order given). Each proposes in the form the

@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "intervote/pipeline/options.hpp"
 #include "intervote/io/scenario.hpp"
+#include "intervote/pipeline/options.hpp"
 
 namespace intervote::sim {
 
@@ -29,12 +29,19 @@ struct Method {
 };
 
 // The paper's six (no-indiff-1, no-indiff-2, product, median-before, median-after,
-// one-of-result), then exact-median-before, exact-median-after, exact-one-of-result.
+// one-of-result), then exact-median-before, exact-median-after, exact-one-of-result, then the
+// core's baselines (priority, fusion, context-steering, damn).
 std::vector<std::string> builtin_method_names();
 // The six of the paper's Table 2, the default experiment.
 std::vector<std::string> paper_method_names();
 // A built-in method; throws InputError on `field` naming the unknown name and the known ones.
+// A baseline method decides with simulator_registry()'s arbiter of that name.
 Method method_by_name(std::string_view name, const std::string& field = "method");
+
+// `base` with the simulator's defaults for the baselines that name behaviours: priority's
+// `order` is priority_order() (behaviors.hpp: AvoidObstacle over TowardGoal over Inertia over
+// GoFast). Methods are read with it, so "baseline": "priority" ranks the simulator's behaviours.
+Registry simulator_registry(Registry base = core_registry());
 
 // Whether this build can run the method (the exact restriction needs intervote::nlopt).
 bool available(const Method& m);
@@ -46,15 +53,19 @@ void require_available(const Method& m);
 // "alternatives", "indifference", "before", "split", "agenda_cap", "preference", "vote",
 // "select"}. The preset gives the starting point (the core's defaults without one); the other
 // keys override it. A string is a built-in name. Throws InputError naming the offending key.
-// `reader` reads the core's option keys: a bare one knows the core's point selectors; one with a
-// solver's registered (intervote::nlopt::add_nlopt_selectors: "consensus") knows those too.
+// `reader` reads the core's option keys with its registry (under simulator_registry()'s
+// defaults): a bare one knows the core's point selectors; one with a solver's registered
+// (builtin_registry(), intervote::nlopt::register_kinds: "consensus") knows those too.
 Method read_method(const nlohmann::json& j, const std::string& field = "method",
                    const ScenarioReader& reader = ScenarioReader{});
 // An array of methods (objects or built-in names); names must be distinct, and a written method
 // may not take a built-in's name.
 std::vector<Method> read_methods(const nlohmann::json& j, const std::string& field = "methods",
                                  const ScenarioReader& reader = ScenarioReader{});
-// Every field of the method, resolved, in the form read_method reads.
+// Every field of the method, resolved, in the form read_method reads: the vote's rule with "ties"
+// and "approval" and the selector with "sigma" and "budget" always (the defaults where the
+// object has no such parameter), their other parameters where they differ from the default,
+// and the baseline by name when its parameters are its defaults, else as {"name", parameters}.
 nlohmann::ordered_json to_json(const Method& m);
 
 std::string_view to_string(RestrictionForm f);

@@ -2,24 +2,8 @@
 #include <numbers>
 
 #include "intervote/arbiter/arbiters.hpp"
-#include "intervote/error.hpp"
 
 namespace intervote {
-
-std::vector<std::string_view> arbiter_names() {
-  return {"priority", "fusion", "context-steering", "damn"};
-}
-
-std::unique_ptr<Arbiter> make_arbiter(std::string_view name, const std::string& field) {
-  if (name == "priority") return std::make_unique<PriorityArbiter>();
-  if (name == "fusion") return std::make_unique<FusionArbiter>();
-  if (name == "context-steering") return std::make_unique<ContextSteeringArbiter>();
-  if (name == "damn") return std::make_unique<DamnArbiter>();
-  std::string known;
-  for (std::string_view n : arbiter_names())
-    known += (known.empty() ? "" : ", ") + std::string(n);
-  throw InputError(field, "unknown baseline '" + std::string(name) + "' (" + known + ")");
-}
 
 namespace detail {
 
