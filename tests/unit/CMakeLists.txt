@@ -17,6 +17,7 @@ intervote_test(test_voting_rules voting_rules_test.cpp)
 intervote_test(test_clones clones_test.cpp)
 intervote_test(test_fallback fallback_test.cpp)
 intervote_test(test_baselines baselines_test.cpp)
+intervote_test(test_extension extension_test.cpp)
 intervote_test(test_allocation allocation_test.cpp)
 target_compile_definitions(test_allocation PRIVATE
   INTERVOTE_WORKLOAD_FILE="${PROJECT_SOURCE_DIR}/benchmarks/data/paper-workload.json")
