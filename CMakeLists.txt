@@ -68,6 +68,8 @@ endif()
 if(INTERVOTE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+# The API reference (Doxygen): the `docs` target.
+include(cmake/docs.cmake)
 
 # Package: find_package(intervote CONFIG) gives intervote::core.
 include(CMakePackageConfigHelpers)
