@@ -24,3 +24,7 @@ endif()
 if(TARGET intervote_nlopt)
   add_subdirectory(nlopt)
 endif()
+# The umbrella header includes every public header of the core (the consumer compiles it).
+add_test(NAME umbrella_header
+         COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+                 -P ${PROJECT_SOURCE_DIR}/tests/umbrella_header.cmake)
