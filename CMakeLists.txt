@@ -9,7 +9,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(INTERVOTE_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(INTERVOTE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
-option(INTERVOTE_BUILD_CLI "Build the intervote program" ON)
+option(INTERVOTE_BUILD_CLI "Build the intervote program (needs io, sim and experiment)" ON)
+option(INTERVOTE_BUILD_IO "Build intervote::io (scenario and ballot files, JSON; needs nlohmann_json)" ON)
+option(INTERVOTE_BUILD_SIM "Build intervote::sim (the paper's grid-world experiment; needs io)" ON)
+option(INTERVOTE_BUILD_EXPERIMENT "Build intervote::experiment (sweeps into SQLite; needs sim)" ON)
 option(INTERVOTE_WERROR "Treat warnings as errors" OFF)
 option(INTERVOTE_WITH_CGAL "Build intervote::cgal (exact polygon restrictions, needs CGAL)" ON)
 option(INTERVOTE_WITH_NLOPT "Build intervote::nlopt (nonlinear restrictions, needs NLopt and muparser)" ON)
@@ -23,6 +26,31 @@ if(INTERVOTE_BUILD_FUZZERS)
   endif()
 endif()
 
+# What each part needs. A core-only build (everything below off) finds neither nlohmann_json
+# nor SQLite; turning on a part whose dependency is off is an error here, not a missing target
+# later.
+function(intervote_requires option)
+  if(${option})
+    foreach(needed ${ARGN})
+      if(NOT ${needed})
+        message(FATAL_ERROR "${option} needs ${needed}: turn ${needed} on, or ${option} off "
+                            "(-D${option}=OFF)")
+      endif()
+    endforeach()
+  endif()
+endfunction()
+intervote_requires(INTERVOTE_WITH_CGAL INTERVOTE_BUILD_IO)
+intervote_requires(INTERVOTE_WITH_NLOPT INTERVOTE_BUILD_IO)
+intervote_requires(INTERVOTE_BUILD_SIM INTERVOTE_BUILD_IO)
+intervote_requires(INTERVOTE_BUILD_EXPERIMENT INTERVOTE_BUILD_SIM)
+# The program's experiment, merge, export and growth commands are the experiment library's.
+intervote_requires(INTERVOTE_BUILD_CLI INTERVOTE_BUILD_IO INTERVOTE_BUILD_SIM
+                   INTERVOTE_BUILD_EXPERIMENT)
+# The suites and programs read scenario files; each suite's parts follow what is built.
+intervote_requires(INTERVOTE_BUILD_TESTS INTERVOTE_BUILD_IO)
+intervote_requires(INTERVOTE_BUILD_BENCHMARKS INTERVOTE_BUILD_IO)
+intervote_requires(INTERVOTE_BUILD_FUZZERS INTERVOTE_BUILD_IO)
+
 include(GNUInstallDirs)
 
 find_package(Boost 1.74 REQUIRED)  # headers only: Container (inline boxes)
@@ -35,7 +63,9 @@ target_compile_options(intervote_warnings INTERFACE -Wall -Wextra -Wpedantic -Ws
 # Each library owns its headers (include/ for the core, <library>/include for the others);
 # arrows point down only: cli -> experiment -> sim -> solvers -> io -> core.
 add_subdirectory(src)
-add_subdirectory(io)
+if(INTERVOTE_BUILD_IO)
+  add_subdirectory(io)
+endif()
 if(INTERVOTE_WITH_CGAL)
   add_subdirectory(solvers/cgal)
 endif()
@@ -43,8 +73,12 @@ if(INTERVOTE_WITH_NLOPT)
   add_subdirectory(solvers/nlopt)
 endif()
 add_subdirectory(builtins)  # the registry of every kind the build has (needs io)
-add_subdirectory(sim)
-add_subdirectory(experiment)
+if(INTERVOTE_BUILD_SIM)
+  add_subdirectory(sim)
+endif()
+if(INTERVOTE_BUILD_EXPERIMENT)
+  add_subdirectory(experiment)
+endif()
 if(INTERVOTE_BUILD_CLI)
   add_subdirectory(src/cli)
 endif()
@@ -71,12 +105,28 @@ endif()
 # The API reference (Doxygen): the `docs` target.
 include(cmake/docs.cmake)
 
-# Package: find_package(intervote CONFIG) gives intervote::core.
+# Package: find_package(intervote CONFIG [COMPONENTS io builtins cgal nlopt sim experiment])
+# gives intervote::core and the components built.
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/intervote DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})  # the core's headers
 install(DIRECTORY ${PROJECT_BINARY_DIR}/include/intervote DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT intervoteTargets NAMESPACE intervote::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/intervote)
+# The package's dependencies, only those of the libraries built: a core-only package names
+# neither nlohmann_json nor SQLite.
+set(INTERVOTE_PACKAGE_DEPENDENCIES "find_dependency(Boost 1.74)")
+if(INTERVOTE_BUILD_IO)
+  string(APPEND INTERVOTE_PACKAGE_DEPENDENCIES "\nfind_dependency(nlohmann_json 3.10)")
+endif()
+if(INTERVOTE_WITH_CGAL)
+  string(APPEND INTERVOTE_PACKAGE_DEPENDENCIES "\nfind_dependency(CGAL)")
+endif()
+if(INTERVOTE_WITH_NLOPT)
+  string(APPEND INTERVOTE_PACKAGE_DEPENDENCIES "\nfind_dependency(NLopt)\nfind_dependency(muparser)")
+endif()
+if(INTERVOTE_BUILD_EXPERIMENT)
+  string(APPEND INTERVOTE_PACKAGE_DEPENDENCIES "\nfind_dependency(SQLite3)")
+endif()
 configure_package_config_file(cmake/intervoteConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/intervoteConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/intervote)

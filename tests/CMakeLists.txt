@@ -15,15 +15,38 @@ function(intervote_test name)
 endfunction()
 
 add_subdirectory(unit)
-add_subdirectory(cli)
-add_subdirectory(sim)
-add_subdirectory(experiment)
+# Each suite follows what the build has (INTERVOTE_BUILD_SIM, _EXPERIMENT, _CLI).
+if(TARGET intervote)
+  add_subdirectory(cli)
+endif()
+if(TARGET intervote_sim)
+  add_subdirectory(sim)
+endif()
+if(TARGET intervote_experiment)
+  add_subdirectory(experiment)
+endif()
 if(TARGET intervote_cgal)
   add_subdirectory(cgal)
 endif()
 if(TARGET intervote_nlopt)
   add_subdirectory(nlopt)
 endif()
+
+# find_package(intervote) from an installed tree, in a project of its own (tests/consumer): this
+# build installed; then, in uninstrumented builds, a core-only configure of the project installed
+# (no nlohmann_json, no SQLite in its package files). Each consumer build compiles and runs
+# tests/consumer/main.cpp (tests/consumer/run_consumer.cmake).
+add_test(NAME package_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DPROJECT_DIR=${PROJECT_SOURCE_DIR}
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/tests/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 -DGENERATOR=${CMAKE_GENERATOR}
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DCXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                 "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                 "-DLINK_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+                 -P ${PROJECT_SOURCE_DIR}/tests/consumer/run_consumer.cmake)
 # The umbrella header includes every public header of the core (the consumer compiles it).
 add_test(NAME umbrella_header
          COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include

@@ -8,16 +8,7 @@ if(TARGET intervote_nlopt)
   target_compile_definitions(test_cli PRIVATE INTERVOTE_TEST_NLOPT)  # consensus is offered
 endif()
 
-# find_package(intervote) from an installed tree, in a project of its own.
-add_test(NAME package_consumer
-         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
-                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/tests/consumer
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
-                 -DGENERATOR=${CMAKE_GENERATOR}
-                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
-                 "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
-                 "-DLINK_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
-                 -P ${PROJECT_SOURCE_DIR}/tests/consumer/run_consumer.cmake)
+# The package_consumer test (find_package from an installed tree) is in tests/CMakeLists.txt.
 if(TARGET intervote_cgal)
   target_compile_definitions(test_cli PRIVATE INTERVOTE_TEST_HAVE_CGAL)
 endif()

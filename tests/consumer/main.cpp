@@ -1,7 +1,11 @@
-// Decides the paper's kind of situation through the installed package and checks the result.
-#include <intervote/pipeline/action_selector.hpp>
-#include <intervote/restriction/box_restriction.hpp>
+// Decides the paper's kind of situation through the installed package and checks the result:
+// built in C++ through the umbrella header and, when the package has intervote::io, read from a
+// scenario too (the two must agree).
+#include <intervote/intervote.hpp>
 #include <intervote/version.hpp>
+#ifdef INTERVOTE_CONSUMER_IO
+#include <intervote/io/scenario.hpp>
+#endif
 
 #include <iostream>
 
@@ -23,6 +27,21 @@ int main() {
     std::cerr << "unexpected decision\n";
     return 1;
   }
+#ifdef INTERVOTE_CONSUMER_IO
+  const Scenario s = ScenarioReader().parse(R"({
+    "domain": [{"name": "speed", "min": 0, "max": 3},
+               {"name": "heading", "min": 0, "max": 360, "circular": true}],
+    "behaviors": [
+      {"name": "GoFast", "propose": {"speed": [1, 3]}},
+      {"name": "Avoid", "propose": {"speed": [0, 1], "heading": [120, 200]},
+       "restrict": [{"forbid": {"box": {"heading": [40, 80]}}}]}],
+    "vote": {"tiebreak": "first"}})");
+  const Decision read = ActionSelector(s.domain, s.options).decide(s.behaviors, s.current);
+  if (read.action != d.action) {
+    std::cerr << "the scenario read through intervote::io decides otherwise\n";
+    return 1;
+  }
+#endif
   std::cout << "intervote " << kVersion << ": action speed " << (*d.action)[0] << ", heading "
             << (*d.action)[1] << "\n";
   return 0;

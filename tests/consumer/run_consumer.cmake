@@ -1,7 +1,13 @@
-# Installs the build tree into a scratch prefix, then configures, builds and runs the consumer
-# project against it with find_package(intervote CONFIG REQUIRED).
+# The package_consumer test (tests/CMakeLists.txt):
+#   1. installs the build tree into a scratch prefix, then configures, builds and runs the
+#      consumer project against it with find_package(intervote CONFIG REQUIRED COMPONENTS io);
+#   2. configures the project with the core alone (no io, solvers, sim, experiment, program,
+#      tests or benchmarks) into a scratch build, checks that the configure looked for neither
+#      nlohmann_json nor SQLite, builds and installs it, checks that the installed package files
+#      name neither, and builds and runs the consumer against it (EXPECT_CORE_ONLY).
+# The core-only build is unoptimised and uninstrumented: it checks packaging, not speed (about a
+# minute on two cores).
 file(REMOVE_RECURSE ${WORK_DIR})
-set(prefix ${WORK_DIR}/prefix)
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
   if(NOT rc EQUAL 0)
@@ -9,10 +15,58 @@ function(run)
   endif()
   message(STATUS "${out}")
 endfunction()
+set(launcher)
+if(CXX_COMPILER_LAUNCHER)
+  set(launcher -DCMAKE_CXX_COMPILER_LAUNCHER=${CXX_COMPILER_LAUNCHER})
+endif()
+
+# 1. This build, installed.
+set(prefix ${WORK_DIR}/prefix)
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -G ${GENERATOR}
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
+    ${launcher}
     # The same instrumentation as the library (the asan preset).
     "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${LINK_FLAGS}")
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${WORK_DIR}/build/consumer)
+
+# 2. The core alone. Its build is plain whatever this build's instrumentation, so it runs once,
+# in the uninstrumented suites (release, debug), not again under the sanitizers.
+if(CXX_FLAGS MATCHES "-fsanitize")
+  message(STATUS "the core-only package check runs in the uninstrumented builds")
+  return()
+endif()
+set(core_build ${WORK_DIR}/core-build)
+set(core_prefix ${WORK_DIR}/core-prefix)
+run(${CMAKE_COMMAND} -S ${PROJECT_DIR} -B ${core_build} -G ${GENERATOR}
+    -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_COMPILER=${CXX_COMPILER} ${launcher}
+    -DINTERVOTE_BUILD_IO=OFF -DINTERVOTE_WITH_CGAL=OFF -DINTERVOTE_WITH_NLOPT=OFF
+    -DINTERVOTE_BUILD_SIM=OFF -DINTERVOTE_BUILD_EXPERIMENT=OFF -DINTERVOTE_BUILD_CLI=OFF
+    -DINTERVOTE_BUILD_TESTS=OFF -DINTERVOTE_BUILD_BENCHMARKS=OFF -DINTERVOTE_BUILD_FUZZERS=OFF)
+file(STRINGS ${core_build}/CMakeCache.txt looked_for REGEX "^(nlohmann_json|SQLite3)_")
+if(looked_for)
+  message(FATAL_ERROR "the core-only configure looked for nlohmann_json or SQLite:\n${looked_for}")
+endif()
+run(${CMAKE_COMMAND} --build ${core_build})
+run(${CMAKE_COMMAND} --install ${core_build} --prefix ${core_prefix})
+file(GLOB_RECURSE package_files ${core_prefix}/*/cmake/intervote/*.cmake)
+if(NOT package_files)
+  message(FATAL_ERROR "the core-only install has no package files under ${core_prefix}")
+endif()
+foreach(f ${package_files})
+  file(STRINGS ${f} lines REGEX "nlohmann|SQLite")
+  if(lines)
+    message(FATAL_ERROR "${f} of the core-only install names nlohmann_json or SQLite:\n${lines}")
+  endif()
+endforeach()
+foreach(dir io sim experiment cgal nlopt)
+  if(EXISTS ${core_prefix}/include/intervote/${dir})
+    message(FATAL_ERROR "the core-only install has include/intervote/${dir}")
+  endif()
+endforeach()
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/core-consumer -G ${GENERATOR}
+    -DCMAKE_PREFIX_PATH=${core_prefix} -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
+    ${launcher} -DEXPECT_CORE_ONLY=ON)
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/core-consumer)
+run(${WORK_DIR}/core-consumer/consumer)

@@ -26,10 +26,12 @@ target_link_libraries(test_experiment_sim_runner PRIVATE intervote::sim)
 
 # A small experiment end to end through the binary, the SQLite file, CSV export and the plot
 # script (what scripts/run does, on a few runs).
-add_test(NAME experiment_end_to_end
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end.sh $<TARGET_FILE:intervote>
-                 ${INTERVOTE_PYTHON} ${PROJECT_SOURCE_DIR}/benchmarks/plot_experiment.py)
-set_tests_properties(experiment_end_to_end PROPERTIES TIMEOUT 120)
+if(TARGET intervote)
+  add_test(NAME experiment_end_to_end
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end.sh $<TARGET_FILE:intervote>
+                   ${INTERVOTE_PYTHON} ${PROJECT_SOURCE_DIR}/benchmarks/plot_experiment.py)
+  set_tests_properties(experiment_end_to_end PROPERTIES TIMEOUT 120)
+endif()
 
 # The growth sweep (intervote growth's library part) on hand-counted cases.
 experiment_test(test_experiment_growth growth_test.cpp)
