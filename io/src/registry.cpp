@@ -333,7 +333,7 @@ void register_core(Registry& r) {
   add_arbiters(r.arbiters);
   r.restrictions.add(
       {"box",
-       "a box: component -> number or [lo, hi]; components not named span the whole domain",
+       "component -> number or [lo, hi]: the box; components not named span the whole domain",
        {},
        [](const std::shared_ptr<const Domain>& d, const json& spec, bool keep,
           const std::string& field) -> RestrictionPtr {
