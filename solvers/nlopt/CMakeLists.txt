@@ -15,12 +15,16 @@ endif()
 add_library(intervote_nlopt
   src/compile.cpp
   src/consensus.cpp
+  src/contract.cpp
   src/enclosure.cpp
   src/evaluate.cpp
   src/expression.cpp
+  src/expression_tree.cpp
   src/hull.cpp
+  src/parse.cpp
   src/polygonise.cpp
   src/predicate_restriction.cpp
+  src/projections.cpp
   src/scenario.cpp
   src/search_space.cpp
   src/witness.cpp

@@ -1,0 +1,287 @@
+// HC4Revise over a Tree: for each comparison, a forward evaluation of its operands over the
+// box (outward rounded, enclosure.hpp) and a backward projection from the root to the leaves,
+// each node narrowing its arguments to the values that can give a value in its own range.
+// Every projection is outward rounded too, so no point of the set is ever removed.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "expression_tree.hpp"
+#include "projections.hpp"
+
+namespace intervote::nlopt::detail {
+
+namespace {
+
+using I = Interval;
+using Values = boost::container::small_vector<I, 32>;
+
+I of(const Enclosure& e) {
+  return e.empty() ? I::empty() : I(e.lower(), e.upper());
+}
+Enclosure enclosure_of(const I& v) {
+  return is_empty(v) ? Enclosure::undefined() : Enclosure(v.lower(), v.upper());
+}
+
+bool integer_constant(const Node& n) {
+  return n.op == TreeOp::constant && n.value == std::nearbyint(n.value) && std::fabs(n.value) < 1e9;
+}
+
+// Narrows node i's arguments from its range v[i]; false when one becomes empty.
+bool project(const Tree& t, std::uint32_t i, Values& v) {
+  const Node& n = t.nodes[i];
+  const I z = v[i];
+  I& a = v[n.left];
+  I& b = v[n.right];
+  switch (n.op) {
+    case TreeOp::constant:
+      return contains(z, n.value);
+    case TreeOp::variable:
+      return true;
+    case TreeOp::negate:
+      return narrow(a, -z);
+    case TreeOp::add:
+      return narrow(a, fix(z - b)) && narrow(b, fix(z - a));
+    case TreeOp::sub:
+      return narrow(a, fix(z + b)) && narrow(b, fix(a - z));
+    case TreeOp::mul:
+      return narrow(a, solve_mul(a, z, b)) && narrow(b, solve_mul(b, z, a));
+    case TreeOp::div:
+      return narrow(a, fix(z * b)) && narrow(b, solve_mul(b, a, z));
+    case TreeOp::pow: {
+      const Node& e = t.nodes[n.right];
+      if (integer_constant(e)) return narrow(a, inverse_power(a, z, static_cast<int>(e.value)));
+      if (e.op == TreeOp::constant) return narrow(a, inverse_real_power(z, e.value));
+      return inverse_general_power(a, b, z);
+    }
+    case TreeOp::sin:
+      return narrow(a, inverse_sin(a, z));
+    case TreeOp::cos:
+      return narrow(a, inverse_cos(a, z));
+    case TreeOp::tan:
+      return narrow(a, inverse_tan(a, z));
+    case TreeOp::asin:
+      return narrow(a, inverse_asin(z));
+    case TreeOp::acos:
+      return narrow(a, inverse_acos(z));
+    case TreeOp::atan:
+      return narrow(a, inverse_atan(z));
+    case TreeOp::sinh:
+      return narrow(a, monotone(z, Fn1::asinh));
+    case TreeOp::cosh:
+      return narrow(a, inverse_cosh(a, z));
+    case TreeOp::tanh:
+      return narrow(a, inverse_tanh(z));
+    case TreeOp::asinh:
+      return narrow(a, monotone(z, Fn1::sinh));
+    case TreeOp::acosh:
+      return narrow(a, inverse_acosh(z));
+    case TreeOp::atanh:
+      return narrow(a, inverse_atanh(z));
+    case TreeOp::exp:
+      return narrow(a, inverse_exp(z));
+    case TreeOp::ln:
+      return narrow(a, inverse_log(z, Fn1::exp));
+    case TreeOp::log2:
+      return narrow(a, inverse_log(z, Fn1::exp2));
+    case TreeOp::log10:
+      return narrow(a, inverse_log(z, Fn1::exp10));
+    case TreeOp::sqrt:
+      return narrow(a, inverse_sqrt(z));
+    case TreeOp::abs:
+      return narrow(a, inverse_abs(a, z));
+    case TreeOp::sign:
+      return narrow(a, inverse_sign(z));
+    case TreeOp::rint:
+      return narrow(a, inverse_rint(z));
+    case TreeOp::atan2:
+      return inverse_atan2(a, b, z);
+    case TreeOp::min:
+      return inverse_min(a, b, z);
+    case TreeOp::max:
+      return inverse_max(a, b, z);
+    case TreeOp::angdiff:
+      return inverse_angdiff(a, b, z, n.value);
+    default:
+      return true;  // comparisons and logic are handled by the callers
+  }
+}
+
+// a <= b (less) or a >= b, closed.
+bool project_comparison(bool less, I& a, I& b) {
+  if (!less) std::swap(a, b);
+  const bool ok = narrow(a, I(-kInf, b.upper())) && narrow(b, I(a.lower(), kInf));
+  if (!less) std::swap(a, b);
+  return ok;
+}
+
+class Contractor {
+ public:
+  explicit Contractor(const Tree& t) : t_(t), v_(t.nodes.size()) {}
+
+  bool node(std::uint32_t i, bool negated, std::span<I> box) {
+    const Node& n = t_.nodes[i];
+    if (is_comparison(n.op)) return comparison(i, negated, box);
+    if (n.op == TreeOp::logical_not) return node(n.left, !negated, box);
+    if (!is_logic(n.op)) return true;  // a number: nothing to contract
+    const bool conjunction = (n.op == TreeOp::logical_and) != negated;
+    if (conjunction) return node(n.left, negated, box) && node(n.right, negated, box);
+    Ranges first(box.begin(), box.end());
+    const bool left = node(n.left, negated, std::span<I>(first.data(), first.size()));
+    const bool right = node(n.right, negated, box);
+    if (!left) return right;
+    if (!right) {
+      std::copy(first.begin(), first.end(), box.begin());
+      return true;
+    }
+    for (std::size_t k = 0; k < box.size(); ++k)
+      box[k] = join(box[k], first[k]);
+    return true;
+  }
+
+ private:
+  bool comparison(std::uint32_t c, bool negated, std::span<I> box) {
+    const Node& cmp = t_.nodes[c];
+    for (std::uint32_t i = cmp.first; i < c; ++i) {
+      const Node& n = t_.nodes[i];
+      v_[i] = n.op == TreeOp::variable
+                  ? box[n.var]
+                  : of(forward(n, enclosure_of(v_[n.left]), enclosure_of(v_[n.right])));
+      if (is_empty(v_[i])) return false;  // undefined on the whole box
+    }
+    bool less = cmp.op == TreeOp::less || cmp.op == TreeOp::less_equal;
+    if (negated) less = !less;
+    if (!project_comparison(less, v_[cmp.left], v_[cmp.right])) return false;
+    for (std::uint32_t i = c; i-- > cmp.first;) {
+      const Node& n = t_.nodes[i];
+      if (n.op == TreeOp::variable) {
+        if (!narrow(box[n.var], v_[i])) return false;
+      } else if (!project(t_, i, v_)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  const Tree& t_;
+  Values v_;
+};
+
+void clear(std::span<I> box) {
+  for (I& r : box)
+    r = I::empty();
+}
+
+}  // namespace
+
+Enclosure angdiff(const Enclosure& a, const Enclosure& b, double period) {
+  if (a.empty() || b.empty()) return Enclosure::undefined();
+  const I r = forward_angdiff(of(a), of(b), period);
+  return {r.lower(), r.upper(), a.maybe_undefined() || b.maybe_undefined()};
+}
+
+bool contract(const Tree& t, std::span<Interval> box, Side side) {
+  if (box.size() != t.domain.size()) return false;
+  for (const I& r : box)
+    if (is_empty(r)) {
+      clear(box);
+      return false;
+    }
+  Contractor c(t);
+  if (c.node(static_cast<std::uint32_t>(t.nodes.size() - 1), side == Side::complement, box))
+    return true;
+  clear(box);
+  return false;
+}
+
+bool contract_fixpoint(const Tree& t, std::span<Interval> box, Side side, double ratio,
+                       int passes) {
+  for (int k = 0; k < passes; ++k) {
+    const Ranges before(box.begin(), box.end());
+    if (!contract(t, box, side)) return false;
+    bool shrank = false;
+    for (std::size_t i = 0; i < box.size(); ++i) {
+      const double w = before[i].upper() - before[i].lower();
+      const double cut = w - (box[i].upper() - box[i].lower());
+      shrank = shrank || (std::isfinite(w) ? cut > ratio * w : cut > 0);
+    }
+    if (!shrank) return true;
+  }
+  return true;
+}
+
+bool contract(const Tree& t, Box& box, Side side) {
+  const Domain& d = t.domain;
+  if (box.size() != d.size()) return false;
+  // The box as plain ranges; an arc through the seam (or ending at it) of a component the tree
+  // reads is split, as box_parts.hpp does for evaluation.
+  Ranges base(box.size()), second(box.size());
+  boost::container::small_vector<std::size_t, 4> split;
+  for (std::size_t i = 0; i < box.size(); ++i) {
+    const Component& c = d[i];
+    const intervote::Interval& v = box[i];
+    base[i] = I(v.lo, v.hi);
+    if (!c.circular || v == whole(c)) continue;
+    if (!std::binary_search(t.variables.begin(), t.variables.end(), i)) continue;
+    if (v.lo <= v.hi && v.hi < c.max) continue;
+    base[i] = I(v.lo, c.max);
+    second[i] = I(c.min, v.lo <= v.hi ? c.min : v.hi);
+    split.push_back(i);
+  }
+  // Per component, the hull of the contracted ranges of the parts that were not emptied; for a
+  // split arc, separately for its range up to the seam and its range after it.
+  Ranges joined(box.size(), I::empty()), first_range(box.size(), I::empty()),
+      after(box.size(), I::empty());
+  bool any = false;
+  const std::size_t parts = std::size_t{1} << split.size();
+  for (std::size_t mask = 0; mask < parts; ++mask) {
+    Ranges part = base;
+    for (std::size_t k = 0; k < split.size(); ++k)
+      if ((mask >> k) & 1) part[split[k]] = second[split[k]];
+    if (!contract(t, std::span<I>(part.data(), part.size()), side)) continue;
+    any = true;
+    for (std::size_t i = 0; i < box.size(); ++i)
+      joined[i] = join(joined[i], part[i]);
+    for (std::size_t k = 0; k < split.size(); ++k) {
+      const std::size_t i = split[k];
+      I r = part[i];
+      bool second_range = (mask >> k) & 1;
+      // The seam's point max of the first range is the representative min of the second.
+      if (!second_range && r.lower() == d[i].max) {
+        r = I(d[i].min, d[i].min);
+        second_range = true;
+      }
+      I& into = second_range ? after[i] : first_range[i];
+      into = join(into, r);
+    }
+  }
+  if (!any) return false;
+  for (std::size_t i = 0; i < box.size(); ++i) {
+    const Component& c = d[i];
+    const bool is_split = std::find(split.begin(), split.end(), i) != split.end();
+    if (!is_split) {
+      double lo = joined[i].lower(), hi = joined[i].upper();
+      if (c.circular && lo >= c.max) lo = hi = c.min;  // the seam's point, by its representative
+      box[i] = {lo, hi};
+      continue;
+    }
+    // The sub-arc from the first kept point after the box's lower end to the last one.
+    const I& a = first_range[i];
+    const I& z = after[i];
+    const double lo = !is_empty(a) ? a.lower() : z.lower();
+    double hi = !is_empty(z) ? z.upper() : a.upper();
+    if (lo > hi && hi == c.min) hi = c.max;
+    box[i] = {lo, hi};
+  }
+  return true;
+}
+
+Separation separate(const Tree& t, const Box& box) {
+  Separation s{box, box, false, false};
+  s.outer_empty = !contract(t, s.outer, Side::set);
+  s.inner_empty = !contract(t, s.inner, Side::complement);
+  return s;
+}
+
+}  // namespace intervote::nlopt::detail
