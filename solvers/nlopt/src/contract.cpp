@@ -89,8 +89,24 @@ bool project(const Tree& t, std::uint32_t i, Values& v) {
       return narrow(a, inverse_log(z, Fn1::exp10));
     case TreeOp::sqrt:
       return narrow(a, inverse_sqrt(z));
-    case TreeOp::abs:
+    case TreeOp::abs: {
+      const Node& c = t.nodes[n.left];
+      if (c.op == TreeOp::angdiff) {
+        // |angdiff(p, q)| in z: the difference lies in z or in -z, two ranges whose hull would
+        // span 0 (abs(angdiff(h, 0)) >= 10 on [0, 360] keeps [10, 350], not all). Project each
+        // onto angdiff's arguments and join.
+        const I zz = meet(z, I(0, kInf));
+        if (is_empty(zz)) return false;
+        I p1 = v[c.left], q1 = v[c.right], p2 = p1, q2 = q1;
+        const I d1 = meet(a, zz), d2 = meet(a, -zz);
+        const bool ok1 = !is_empty(d1) && inverse_angdiff(p1, q1, d1, c.value);
+        const bool ok2 = !is_empty(d2) && inverse_angdiff(p2, q2, d2, c.value);
+        if (!ok1 && !ok2) return false;
+        v[c.left] = !ok2 ? p1 : !ok1 ? p2 : join(p1, p2);
+        v[c.right] = !ok2 ? q1 : !ok1 ? q2 : join(q1, q2);
+      }
       return narrow(a, inverse_abs(a, z));
+    }
     case TreeOp::sign:
       return narrow(a, inverse_sign(z));
     case TreeOp::rint:
@@ -140,7 +156,6 @@ class Contractor {
     return true;
   }
 
- private:
   bool comparison(std::uint32_t c, bool negated, std::span<I> box) {
     const Node& cmp = t_.nodes[c];
     for (std::uint32_t i = cmp.first; i < c; ++i) {
@@ -164,6 +179,7 @@ class Contractor {
     return true;
   }
 
+ private:
   const Tree& t_;
   Values v_;
 };
@@ -222,8 +238,11 @@ bool contract(const Tree& t, Box& box, Side side) {
     const Component& c = d[i];
     const intervote::Interval& v = box[i];
     base[i] = I(v.lo, v.hi);
+    if (!std::binary_search(t.variables.begin(), t.variables.end(), i)) {
+      base[i] = I(c.min, c.max);  // not read, so never narrowed; an arc may have lo > hi
+      continue;
+    }
     if (!c.circular || v == whole(c)) continue;
-    if (!std::binary_search(t.variables.begin(), t.variables.end(), i)) continue;
     if (v.lo <= v.hi && v.hi < c.max) continue;
     base[i] = I(v.lo, c.max);
     second[i] = I(c.min, v.lo <= v.hi ? c.min : v.hi);
@@ -259,6 +278,7 @@ bool contract(const Tree& t, Box& box, Side side) {
   if (!any) return false;
   for (std::size_t i = 0; i < box.size(); ++i) {
     const Component& c = d[i];
+    if (!std::binary_search(t.variables.begin(), t.variables.end(), i)) continue;
     const bool is_split = std::find(split.begin(), split.end(), i) != split.end();
     if (!is_split) {
       double lo = joined[i].lower(), hi = joined[i].upper();

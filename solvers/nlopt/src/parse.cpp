@@ -140,12 +140,16 @@ class Parser {
     Node n;
     n.op = op;
     n.left = a;
+    n.right = a;  // unused; a valid index, so that evaluation may read it
     n.first = nodes_[a].first;
     n.column = column;
     return emit(n);
   }
   std::uint32_t binary(TreeOp op, std::uint32_t a, std::uint32_t b, std::uint32_t column) {
-    if (!is_truth(op) && op != TreeOp::angdiff && is_constant(a) && is_constant(b)) {
+    // min and max are not folded: muparser evaluates them at run time as std::min / std::max
+    // chains, which skip a NaN in second position, and muparser_value must read them so.
+    const bool folds = op != TreeOp::angdiff && op != TreeOp::min && op != TreeOp::max;
+    if (!is_truth(op) && folds && is_constant(a) && is_constant(b)) {
       const double v = apply(op, nodes_[a].value, nodes_[b].value);
       nodes_.resize(a);
       return constant(v, column);
