@@ -263,10 +263,15 @@ void check_soundness(const intervote::Domain& d, const std::string& text, interv
     if (k == 0)
       for (std::size_t i = 0; i < d.size(); ++i)
         box[i] = R(d[i].min, d[i].max);
+    // One pass, or to the fixpoint on every other box.
+    auto run = [&](Ranges& r, Side side) {
+      const std::span<R> span(r.data(), r.size());
+      return k % 2 == 0 ? detail::contract(t, span, side)
+                        : detail::contract_fixpoint(t, span, side);
+    };
     Ranges set = box, complement = box;
-    const bool set_left = detail::contract(t, std::span<R>(set.data(), set.size()), Side::set);
-    const bool complement_left =
-        detail::contract(t, std::span<R>(complement.data(), complement.size()), Side::complement);
+    const bool set_left = run(set, Side::set);
+    const bool complement_left = run(complement, Side::complement);
     for (std::size_t i = 0; i < d.size(); ++i)
       if (!set_left || !complement_left || set[i].lower() != box[i].lower() ||
           set[i].upper() != box[i].upper() || complement[i].lower() != box[i].lower() ||
@@ -276,11 +281,25 @@ void check_soundness(const intervote::Domain& d, const std::string& text, interv
     for (int j = 0; j < points; ++j) {
       Point x(d.size());
       for (std::size_t i = 0; i < d.size(); ++i) {
-        // Corners first, then uniform; representatives of circular components stay below max.
+        // Corners first, then uniform.
         const double u = j < (1 << d.size()) ? ((j >> i) & 1) : rng.uniform();
         x[i] = box[i].lower() + u * (box[i].upper() - box[i].lower());
-        if (d[i].circular && x[i] >= d[i].max) x[i] = d[i].min;
       }
+      // Half of the points: in one side's contracted box but for one component, which lies
+      // just outside it (within 1e-6 of the box's width), where a lost point would be.
+      const Ranges& near = rng.uniform() < 0.5 ? set : complement;
+      if (j >= points / 2 && !detail::is_empty(near[0])) {
+        for (std::size_t i = 0; i < d.size(); ++i)
+          x[i] = rng.uniform(near[i].lower(), near[i].upper());
+        const std::size_t i = rng.index(d.size());
+        const double w = 1e-6 * (box[i].upper() - box[i].lower()) * rng.uniform();
+        if (rng.uniform() < 0.5 && near[i].lower() > box[i].lower())
+          x[i] = std::max(box[i].lower(), near[i].lower() - w);
+        else if (near[i].upper() < box[i].upper())
+          x[i] = std::min(box[i].upper(), near[i].upper() + w);
+      }
+      for (std::size_t i = 0; i < d.size(); ++i)  // representatives stay below max
+        if (d[i].circular && x[i] >= d[i].max) x[i] = std::nextafter(d[i].max, d[i].min);
       ++s.points;
       const detail::Truth h = detail::holds(t, x);
       if (h == detail::Truth::undefined) continue;
@@ -333,6 +352,73 @@ TEST(Contractor, SoundOnRandomAngdiffFormulas) {
   EXPECT_EQ(s.lost, 0);
   EXPECT_GT(s.in_set, s.points / 10);
   EXPECT_GT(s.in_complement, s.points / 10);
+}
+
+// Boxes of the domain, arcs through the seam included: contract() and contract_parts() keep
+// every sampled point of the set (and of the complement).
+TEST(Contractor, SoundOnBoxesThroughTheSeam) {
+  const auto d = nltest::speed_heading();
+  intervote::Rng rng(23);
+  nltest::FormulaOptions o;
+  o.variables = {"speed",
+                 "heading",
+                 "angdiff(heading, speed * 10)",
+                 "angdiff(heading, 90)",
+                 "abs(angdiff(heading, 350))",
+                 "sin(heading * _pi / 180)"};
+  o.negation = true;
+  o.lo = -200;
+  o.hi = 200;
+  nltest::FormulaGenerator gen(rng, o);
+  long points = 0, kept = 0, seam = 0;
+  for (int k = 0; k < 400; ++k) {
+    const std::string text = gen.predicate(2);
+    const detail::Tree t = detail::parse(*d, text, "f");
+    for (int j = 0; j < 4; ++j) {
+      const Box b = nltest::random_box(*d, rng);
+      seam += b[1].lo > b[1].hi || b[1].hi == 360;
+      for (Side side : {Side::set, Side::complement}) {
+        Box c = b;
+        const bool left = detail::contract(t, c, side);
+        intervote::BoxList parts;
+        const bool parts_left = detail::contract_parts(t, b, side, parts);
+        EXPECT_EQ(left, parts_left) << text;
+        for (int n = 0; n < 500; ++n) {
+          const Point x = nltest::sample(*d, b, rng, n);
+          const detail::Truth h = detail::holds(t, x);
+          if (h == detail::Truth::undefined || (h == detail::Truth::yes) != (side == Side::set))
+            continue;
+          ++points;
+          const bool in = left && intervote::contains(*d, c, x);
+          const bool in_parts = parts_left && intervote::contains(*d, intervote::as_span(parts), x);
+          kept += in && in_parts;
+          if (!in || !in_parts) {
+            ADD_FAILURE() << text << (side == Side::set ? " set" : " complement") << " point ("
+                          << x[0] << ", " << x[1] << ") of [" << b[1].lo << ", " << b[1].hi
+                          << "] removed: contracted to [" << c[1].lo << ", " << c[1].hi << "]";
+            return;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(kept, points);
+  EXPECT_GT(points, 100000);
+  EXPECT_GT(seam, 100);
+}
+
+TEST(Contractor, PartsOnBothSidesOfTheSeamStaySeparate) {
+  const auto d = nltest::speed_heading();
+  const detail::Tree t = detail::parse(*d, "abs(angdiff(heading, 0)) < 10", "f");
+  intervote::BoxList parts;
+  ASSERT_TRUE(detail::contract_parts(t, nltest::box({{0, 20}, {300, 20}}), Side::set, parts));
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(parts[0][1], (intervote::Interval{350, 360}));
+  EXPECT_EQ(parts[1][1], (intervote::Interval{0, 10}));
+  EXPECT_EQ(parts[0][0], (intervote::Interval{0, 20}));
+  intervote::BoxList none;
+  EXPECT_FALSE(detail::contract_parts(t, nltest::box({{0, 20}, {20, 340}}), Side::set, none));
+  EXPECT_TRUE(none.empty());
 }
 
 // ---- Exactness: bounds on single components contract as the box algebra does.

@@ -52,7 +52,10 @@ bool project(const Tree& t, std::uint32_t i, Values& v) {
     case TreeOp::pow: {
       const Node& e = t.nodes[n.right];
       if (integer_constant(e)) return narrow(a, inverse_power(a, z, static_cast<int>(e.value)));
-      if (e.op == TreeOp::constant) return narrow(a, inverse_real_power(z, e.value));
+      // A huge integer exponent is read as a real one forward (enclosure.hpp), yet negative
+      // bases give defined doubles: no contraction then.
+      if (e.op == TreeOp::constant)
+        return e.value == std::nearbyint(e.value) || narrow(a, inverse_real_power(z, e.value));
       return inverse_general_power(a, b, z);
     }
     case TreeOp::sin:
@@ -227,43 +230,72 @@ bool contract_fixpoint(const Tree& t, std::span<Interval> box, Side side, double
   return true;
 }
 
+namespace {
+
+// A box of the domain as plain ranges of representatives: an arc through the seam (or ending
+// at it) of a component the tree reads is split into its range up to the seam and the range
+// after it, as box_parts.hpp does for evaluation ([350, 10]: [350, 360] and [0, 10]; [300, 360]:
+// [300, 360] and the point 0, the seam's representative).
+struct SeamSplit {
+  Ranges base, second;
+  boost::container::small_vector<std::size_t, 4> split;
+
+  SeamSplit(const Tree& t, const Box& box) : base(box.size()), second(box.size()) {
+    for (std::size_t i = 0; i < box.size(); ++i) {
+      const Component& c = t.domain[i];
+      const intervote::Interval& v = box[i];
+      base[i] = I(v.lo, v.hi);
+      if (!reads(t, i)) {
+        base[i] = I(c.min, c.max);  // never narrowed; an arc may have lo > hi
+        continue;
+      }
+      if (!c.circular || v == whole(c)) continue;
+      if (v.lo <= v.hi && v.hi < c.max) continue;
+      base[i] = I(v.lo, c.max);
+      second[i] = I(c.min, v.lo <= v.hi ? c.min : v.hi);
+      split.push_back(i);
+    }
+  }
+  static bool reads(const Tree& t, std::size_t i) {
+    return std::binary_search(t.variables.begin(), t.variables.end(), i);
+  }
+  std::size_t parts() const { return std::size_t{1} << split.size(); }
+  Ranges part(std::size_t mask) const {
+    Ranges r = base;
+    for (std::size_t k = 0; k < split.size(); ++k)
+      if ((mask >> k) & 1) r[split[k]] = second[split[k]];
+    return r;
+  }
+  bool is_split(std::size_t i) const {
+    return std::find(split.begin(), split.end(), i) != split.end();
+  }
+};
+
+// A contracted range as an interval of the component (the seam's point max as min).
+intervote::Interval as_interval(const Component& c, const I& r) {
+  if (c.circular && r.lower() >= c.max) return {c.min, c.min};
+  return {r.lower(), r.upper()};
+}
+
+}  // namespace
+
 bool contract(const Tree& t, Box& box, Side side) {
   const Domain& d = t.domain;
   if (box.size() != d.size()) return false;
-  // The box as plain ranges; an arc through the seam (or ending at it) of a component the tree
-  // reads is split, as box_parts.hpp does for evaluation.
-  Ranges base(box.size()), second(box.size());
-  boost::container::small_vector<std::size_t, 4> split;
-  for (std::size_t i = 0; i < box.size(); ++i) {
-    const Component& c = d[i];
-    const intervote::Interval& v = box[i];
-    base[i] = I(v.lo, v.hi);
-    if (!std::binary_search(t.variables.begin(), t.variables.end(), i)) {
-      base[i] = I(c.min, c.max);  // not read, so never narrowed; an arc may have lo > hi
-      continue;
-    }
-    if (!c.circular || v == whole(c)) continue;
-    if (v.lo <= v.hi && v.hi < c.max) continue;
-    base[i] = I(v.lo, c.max);
-    second[i] = I(c.min, v.lo <= v.hi ? c.min : v.hi);
-    split.push_back(i);
-  }
+  const SeamSplit s(t, box);
   // Per component, the hull of the contracted ranges of the parts that were not emptied; for a
   // split arc, separately for its range up to the seam and its range after it.
   Ranges joined(box.size(), I::empty()), first_range(box.size(), I::empty()),
       after(box.size(), I::empty());
   bool any = false;
-  const std::size_t parts = std::size_t{1} << split.size();
-  for (std::size_t mask = 0; mask < parts; ++mask) {
-    Ranges part = base;
-    for (std::size_t k = 0; k < split.size(); ++k)
-      if ((mask >> k) & 1) part[split[k]] = second[split[k]];
+  for (std::size_t mask = 0; mask < s.parts(); ++mask) {
+    Ranges part = s.part(mask);
     if (!contract(t, std::span<I>(part.data(), part.size()), side)) continue;
     any = true;
     for (std::size_t i = 0; i < box.size(); ++i)
       joined[i] = join(joined[i], part[i]);
-    for (std::size_t k = 0; k < split.size(); ++k) {
-      const std::size_t i = split[k];
+    for (std::size_t k = 0; k < s.split.size(); ++k) {
+      const std::size_t i = s.split[k];
       I r = part[i];
       bool second_range = (mask >> k) & 1;
       // The seam's point max of the first range is the representative min of the second.
@@ -278,12 +310,9 @@ bool contract(const Tree& t, Box& box, Side side) {
   if (!any) return false;
   for (std::size_t i = 0; i < box.size(); ++i) {
     const Component& c = d[i];
-    if (!std::binary_search(t.variables.begin(), t.variables.end(), i)) continue;
-    const bool is_split = std::find(split.begin(), split.end(), i) != split.end();
-    if (!is_split) {
-      double lo = joined[i].lower(), hi = joined[i].upper();
-      if (c.circular && lo >= c.max) lo = hi = c.min;  // the seam's point, by its representative
-      box[i] = {lo, hi};
+    if (!SeamSplit::reads(t, i)) continue;
+    if (!s.is_split(i)) {
+      box[i] = as_interval(c, joined[i]);
       continue;
     }
     // The sub-arc from the first kept point after the box's lower end to the last one.
@@ -295,6 +324,22 @@ bool contract(const Tree& t, Box& box, Side side) {
     box[i] = {lo, hi};
   }
   return true;
+}
+
+bool contract_parts(const Tree& t, const Box& box, Side side, BoxList& out) {
+  if (box.size() != t.domain.size()) return false;
+  const SeamSplit s(t, box);
+  bool any = false;
+  for (std::size_t mask = 0; mask < s.parts(); ++mask) {
+    Ranges part = s.part(mask);
+    if (!contract(t, std::span<I>(part.data(), part.size()), side)) continue;
+    Box b = box;
+    for (std::size_t i = 0; i < box.size(); ++i)
+      if (SeamSplit::reads(t, i)) b[i] = as_interval(t.domain[i], part[i]);
+    out.push_back(std::move(b));
+    any = true;
+  }
+  return any;
 }
 
 Separation separate(const Tree& t, const Box& box) {

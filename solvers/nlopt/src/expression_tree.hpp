@@ -157,11 +157,19 @@ bool contract(const Tree& t, std::span<Interval> box, Side side = Side::set);
 bool contract_fixpoint(const Tree& t, std::span<Interval> box, Side side = Side::set,
                        double ratio = 0.01, int passes = 16);
 
-// The same over a box of the tree's domain: an arc through the seam is contracted as its two
-// ranges of representatives and joined again as the shortest arc holding both results, so
-// `abs(angdiff(heading, 0)) < 10` on [300, 20] gives [350, 10]. False when the box is empty
-// (the box is then left as it was).
+// The same over a box of the tree's domain. A predicate reads a circular component at its
+// representative in [min, max), so an arc through the seam (or ending at it) of a component
+// the tree reads is contracted as its ranges of representatives ([350, 10] as [350, 360] and
+// [0, 10]; [300, 360] as [300, 360] and the point 0) and joined again as the sub-arc of the box
+// from the first kept point to the last: `abs(angdiff(heading, 0)) < 10` on [300, 20] gives
+// [350, 10]. Over each range the bounds are those of the line [min, max], so `heading >= 10 &&
+// heading <= 350` gives [10, 350] as the box [10, 350] would. False when the box is empty (the
+// box is then left as it was).
 bool contract(const Tree& t, Box& box, Side side = Side::set);
+// The same without joining: the contracted box of each range combination that is not empty is
+// appended to `out` (at most 2^k boxes for k split arcs; [350, 10] gives [350, 360] and [0, 10]),
+// so that parts on both sides of the seam can stay separate pieces. False when none is left.
+bool contract_parts(const Tree& t, const Box& box, Side side, BoxList& out);
 
 // A separator: the set's contraction (outer) and the complement's (inner) of one box. What the
 // set's contraction removed is proved outside the set; what the complement's removed holds no
