@@ -135,8 +135,11 @@ Enclosure enclose(const Tree& t, std::span<const Enclosure> x);
 
 // ---- Contraction (contract.cpp).
 
-// A box as plain closed ranges of representatives, one per domain component (an arc through the
-// seam is two boxes); a range with lo > hi, or a NaN bound, is empty.
+// A box as plain closed ranges of representatives, one per domain component, as detail::Interval
+// (Boost, outward rounded; not intervote::Interval). An arc through the seam is two boxes, and
+// on a circular component the value max stands for the limit from below, not for the point min
+// (the seam's point is the range [min, min] of its own box). A range with lo > hi, or a NaN
+// bound, is empty.
 using Ranges = boost::container::small_vector<Interval, 4>;
 
 // Which set a contractor keeps: the points where the predicate holds, or where its negation
@@ -150,8 +153,13 @@ enum class Side : std::uint8_t { set, complement };
 // (outward rounded) and a backward projection through their operands; && contracts with each
 // side in turn, || takes the hull of the sides' contractions, ! contracts the other side.
 // A predicate whose atoms compare one component with a constant contracts exactly to the box
-// algebra's answer (the hull for ||). Returns false when the box is empty (then every range of
-// `box` is empty). A numeric tree contracts nothing.
+// algebra's answer (the hull for ||): bounds are selected, never computed. Strict and
+// non-strict comparisons are alike (closures). Where a projection's exact answer is several
+// ranges (x^2 >= 4, |x| >= 1, sin x >= 0.5), the argument keeps the hull of those that meet its
+// range ([-1, 5] gives [2, 5], [-5, 5] all of it), as HC4Revise does; abs(angdiff(..)) is
+// projected range by range onto angdiff's own arguments, so that its complement on [0, 360]
+// contracts to [10, 350]. Returns false when the box is empty (then every range of `box` is
+// empty). A numeric tree contracts nothing.
 bool contract(const Tree& t, std::span<Interval> box, Side side = Side::set);
 // Repeats contract() until no range shrinks by more than `ratio` of its width (at most `passes`).
 bool contract_fixpoint(const Tree& t, std::span<Interval> box, Side side = Side::set,
