@@ -382,7 +382,7 @@ class Parser {
            at);
     if (f->arity == 1) return unary(f->op, args[0], at);
     if (f->op == TreeOp::angdiff) {
-      const Node& a = nodes_[args[0]];
+      const Node a = nodes_[args[0]];  // a copy: binary() may reallocate
       if (a.op != TreeOp::variable || !d_[a.var].circular)
         fail("angdiff's first argument must be a circular component (it gives the period)",
              a.column);
