@@ -11,7 +11,7 @@ target_link_libraries(test_nlopt_expression PRIVATE muparser::muparser)
 intervote_nlopt_test(test_nlopt_enclosure enclosure_test.cpp)
 # The expression tree and its contractors (solvers/nlopt/src, not yet behind a public header).
 intervote_nlopt_test(test_nlopt_expression_tree expression_tree_test.cpp)
-intervote_nlopt_test(test_nlopt_contractor contractor_test.cpp)
+intervote_nlopt_test(test_nlopt_contractor contractor_test.cpp contractor_property_test.cpp)
 foreach(t test_nlopt_expression_tree test_nlopt_contractor)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/solvers/nlopt/src)
   target_link_libraries(${t} PRIVATE Boost::headers)
