@@ -3,8 +3,11 @@
 # <build>/docs/html. Only when Doxygen (Debian's doxygen) and Python 3 are found; not built by
 # default. Any Doxygen warning fails it. With the tests, a ctest entry builds it.
 find_package(Doxygen QUIET)
-find_package(Python3 COMPONENTS Interpreter QUIET)
-if(NOT DOXYGEN_FOUND OR NOT Python3_Interpreter_FOUND)
+# The filter runs once per header: the system's python3 first (a version manager's shim on the
+# PATH costs a few hundred milliseconds a start, minutes in all).
+find_program(INTERVOTE_DOCS_PYTHON NAMES python3 HINTS /usr/bin
+             DOC "Python 3 that runs the Doxygen filter of the docs target")
+if(NOT DOXYGEN_FOUND OR NOT INTERVOTE_DOCS_PYTHON)
   message(STATUS "intervote: Doxygen or Python 3 not found, no docs target")
   return()
 endif()
@@ -20,7 +23,7 @@ set(INTERVOTE_DOCS_DIRS
   ${PROJECT_SOURCE_DIR}/experiment/include)
 set(INTERVOTE_DOCS_OUTPUT ${PROJECT_BINARY_DIR}/docs)
 set(INTERVOTE_DOCS_MAINPAGE ${PROJECT_SOURCE_DIR}/docs/api-reference.md)
-set(INTERVOTE_DOCS_FILTER "${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cmake/doxygen_filter.py")
+set(INTERVOTE_DOCS_FILTER "${INTERVOTE_DOCS_PYTHON} ${PROJECT_SOURCE_DIR}/cmake/doxygen_filter.py")
 # The generated version header, beside the sources.
 set(inputs ${INTERVOTE_DOCS_DIRS} ${PROJECT_BINARY_DIR}/include)
 list(JOIN inputs " " INTERVOTE_DOCS_INPUT)
@@ -45,6 +48,6 @@ add_custom_command(
 add_custom_target(docs DEPENDS ${INTERVOTE_DOCS_OUTPUT}/html/index.html)
 
 if(INTERVOTE_BUILD_TESTS)
-  # The reference builds without a warning (about 20 s on two cores).
+  # The reference builds without a warning (a few seconds).
   add_test(NAME api_reference COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target docs)
 endif()
