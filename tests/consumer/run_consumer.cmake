@@ -5,8 +5,8 @@
 #      tests or benchmarks) into a scratch build, checks that the configure looked for neither
 #      nlohmann_json nor SQLite, builds and installs it, checks that the installed package files
 #      name neither, and builds and runs the consumer against it (EXPECT_CORE_ONLY).
-# The core-only build is unoptimised and uninstrumented: it checks packaging, not speed (about a
-# minute on two cores).
+# The core-only build is unoptimised and uninstrumented: it checks packaging, not speed (about
+# 25 s on two cores).
 file(REMOVE_RECURSE ${WORK_DIR})
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
@@ -39,8 +39,11 @@ if(CXX_FLAGS MATCHES "-fsanitize")
 endif()
 set(core_build ${WORK_DIR}/core-build)
 set(core_prefix ${WORK_DIR}/core-prefix)
+# A unity build (a dozen sources a translation unit) compiles the core in a third of the time;
+# should sources ever clash in one unit, the build below is retried source by source.
 run(${CMAKE_COMMAND} -S ${PROJECT_DIR} -B ${core_build} -G ${GENERATOR}
     -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_COMPILER=${CXX_COMPILER} ${launcher}
+    -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=12
     -DINTERVOTE_BUILD_IO=OFF -DINTERVOTE_WITH_CGAL=OFF -DINTERVOTE_WITH_NLOPT=OFF
     -DINTERVOTE_BUILD_SIM=OFF -DINTERVOTE_BUILD_EXPERIMENT=OFF -DINTERVOTE_BUILD_CLI=OFF
     -DINTERVOTE_BUILD_TESTS=OFF -DINTERVOTE_BUILD_BENCHMARKS=OFF -DINTERVOTE_BUILD_FUZZERS=OFF)
@@ -48,7 +51,13 @@ file(STRINGS ${core_build}/CMakeCache.txt looked_for REGEX "^(nlohmann_json|SQLi
 if(looked_for)
   message(FATAL_ERROR "the core-only configure looked for nlohmann_json or SQLite:\n${looked_for}")
 endif()
-run(${CMAKE_COMMAND} --build ${core_build})
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${core_build} RESULT_VARIABLE rc
+                OUTPUT_VARIABLE out ERROR_VARIABLE out)
+if(NOT rc EQUAL 0)
+  message(STATUS "the core's unity build failed, building source by source:\n${out}")
+  run(${CMAKE_COMMAND} -DCMAKE_UNITY_BUILD=OFF ${core_build})
+  run(${CMAKE_COMMAND} --build ${core_build})
+endif()
 run(${CMAKE_COMMAND} --install ${core_build} --prefix ${core_prefix})
 file(GLOB_RECURSE package_files ${core_prefix}/*/cmake/intervote/*.cmake)
 if(NOT package_files)
