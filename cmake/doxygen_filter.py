@@ -12,7 +12,7 @@ the text it hands to Doxygen (never in the files):
 
 Comments followed by a blank line, a preprocessor line, an access specifier, a namespace or a
 closing brace, and comments inside function bodies stay plain. The comments are prose, not
-Doxygen markup: outside `code spans` the characters Doxygen or its HTML would read as commands
+Doxygen markup: outside `code spans` and "quotations" the characters Doxygen or its HTML would read as commands
 (backslash, @, <, >, &, #, %, $) are escaped, and indented lines that are not a list (a formula,
 an example) are kept verbatim. Lines keep their numbers, so Doxygen's warnings
 point at the right line of the header.
@@ -30,13 +30,24 @@ NOT_A_DECLARATION = re.compile(
 ESCAPE = re.compile(r"([\\@<>&#%$])")
 
 
+def escape_prose(text):
+    """Escapes Doxygen's command characters outside "quoted text" (Doxygen shows a quotation as
+    written, escapes included), when the line's quotes pair up."""
+    parts = text.split('"')
+    if len(parts) % 2 == 0:  # an unmatched quote: everything is prose
+        return ESCAPE.sub(r"\\\1", text)
+    for i in range(0, len(parts), 2):  # even parts lie outside quotes
+        parts[i] = ESCAPE.sub(r"\\\1", parts[i])
+    return '"'.join(parts)
+
+
 def escape(text):
-    """Escapes Doxygen's command characters outside `code spans`."""
+    """Escapes Doxygen's command characters outside `code spans` and quotations."""
     parts = text.split("`")
     for i in range(0, len(parts), 2):  # even parts lie outside backticks
-        parts[i] = ESCAPE.sub(r"\\\1", parts[i])
+        parts[i] = escape_prose(parts[i])
     if len(parts) % 2 == 0:  # an unmatched backtick: escape the rest too
-        parts[-1] = ESCAPE.sub(r"\\\1", parts[-1])
+        parts[-1] = escape_prose(parts[-1])
     return "`".join(parts)
 
 
