@@ -30,6 +30,7 @@
 #include "intervote/restriction/box_restriction.hpp"
 #include "intervote/restriction/distances.hpp"
 #include "intervote/restriction/feasible.hpp"
+#include "intervote/restriction/inequality.hpp"
 #include "intervote/restriction/restriction.hpp"
 #include "intervote/select/fallback.hpp"
 #include "intervote/select/point_selector.hpp"

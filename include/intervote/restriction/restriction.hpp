@@ -26,6 +26,7 @@ struct BoxForm {
 };
 
 class Distances;
+class Inequality;
 class Restriction;
 using RestrictionPtr = std::shared_ptr<const Restriction>;
 
@@ -56,6 +57,9 @@ class Restriction : public std::enable_shared_from_this<Restriction> {
   // Exact distances to F and to its complement (distances.hpp); without them, clearance() and
   // violation() probe admits() along the axes.
   virtual const Distances* distances() const { return nullptr; }
+  // The restriction as {x : g(x) <= 0} with g computable at points (inequality.hpp), for
+  // searches that minimise g to find an admitted point.
+  virtual const Inequality* as_inequality() const { return nullptr; }
 };
 
 }  // namespace intervote

@@ -5,8 +5,8 @@
 
 #include <nlopt.h>
 
-#include "intervote/nlopt/predicate_restriction.hpp"
 #include "intervote/restriction/box_restriction.hpp"
+#include "intervote/restriction/inequality.hpp"
 
 namespace intervote::nlopt::detail {
 
@@ -79,7 +79,7 @@ double SearchSpace::offset(std::size_t i, double xi) const {
 }
 
 double violation(const Domain& d, const Restriction& r, const Point& x) {
-  if (const auto* p = dynamic_cast<const PredicateRestriction*>(&r)) {
+  if (const Inequality* p = r.as_inequality()) {
     const double g = p->g(std::span<const double>(x.data(), x.size()));
     return std::isnan(g) ? kUndefined : std::clamp(g, -kUndefined, kUndefined);
   }

@@ -13,6 +13,7 @@
 
 #include "intervote/nlopt/enclosure.hpp"
 #include "intervote/nlopt/expression.hpp"
+#include "intervote/restriction/inequality.hpp"
 #include "intervote/restriction/restriction.hpp"
 
 namespace intervote::nlopt {
@@ -51,7 +52,7 @@ namespace intervote::nlopt {
 //
 // Thread safety: every member is const and re-entrant; one restriction may be used from any
 // number of threads.
-class PredicateRestriction final : public Restriction {
+class PredicateRestriction final : public Restriction, public Inequality {
   // Only the factories construct (apply() needs the restriction owned by a shared_ptr).
   class Passkey {
     Passkey() = default;
@@ -111,9 +112,10 @@ class PredicateRestriction final : public Restriction {
   // The core's paving, with find_witness (NLopt) to decide pieces no cell centre lies in.
   PavingOptions paving() const override;
 
+  const Inequality* as_inequality() const override { return this; }
   // g with the mode folded in (the predicate's g to keep, -g to forbid): x is admitted exactly
   // when g(x) <= 0. NaN where undefined. x holds one value per component.
-  double g(std::span<const double> x) const;
+  double g(std::span<const double> x) const override;
   // An enclosure of that g over a box of the domain (arcs through the seam split and joined).
   Enclosure g(const Box& b) const;
   // Exceptions caught from a callable so far.
