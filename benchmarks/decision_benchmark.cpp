@@ -14,9 +14,9 @@
 
 #include "allocation_counter.hpp"
 #include "intervote/pipeline/action_selector.hpp"
-#include "intervote/vote/measure.hpp"
 #include "intervote/pipeline/options.hpp"
 #include "intervote/pipeline/propose.hpp"
+#include "intervote/vote/measure.hpp"
 #include "measure_matrix.hpp"
 #include "paper_situation.hpp"
 

@@ -13,8 +13,8 @@
 
 #include "allocation_counter.hpp"
 #include "intervote/pipeline/action_selector.hpp"
-#include "intervote/vote/measure.hpp"
 #include "intervote/pipeline/propose.hpp"
+#include "intervote/vote/measure.hpp"
 
 namespace intervote::bench {
 

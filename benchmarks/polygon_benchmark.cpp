@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "intervote/cgal/polygon_restriction.hpp"
 #include "intervote/pipeline/action_selector.hpp"
 #include "intervote/region/box_region.hpp"
 #include "intervote/restriction/box_restriction.hpp"
-#include "intervote/cgal/polygon_restriction.hpp"
 #include "paper_situation.hpp"
 #include "sector_polygon.hpp"
 

@@ -22,12 +22,12 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
-#include "intervote/pipeline/action_selector.hpp"
-#include "intervote/region/box_region.hpp"
-#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/cgal/polygon_restriction.hpp"
 #include "intervote/nlopt/polygonise.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
+#include "intervote/pipeline/action_selector.hpp"
+#include "intervote/region/box_region.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "paper_situation.hpp"
 
 namespace {

@@ -7,11 +7,11 @@
 #include <cmath>
 #include <utility>
 
-#include "intervote/pipeline/action_selector.hpp"
-#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/error.hpp"
 #include "intervote/experiment/seed.hpp"
+#include "intervote/pipeline/action_selector.hpp"
 #include "intervote/random.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 
 namespace intervote::experiment {
 

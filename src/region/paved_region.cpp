@@ -4,11 +4,11 @@
 #include <cmath>
 #include <deque>
 
-#include "intervote/region/box_region.hpp"
-#include "intervote/restriction/box_restriction.hpp"
-#include "intervote/region/connected.hpp"
 #include "intervote/error.hpp"
 #include "intervote/random.hpp"
+#include "intervote/region/box_region.hpp"
+#include "intervote/region/connected.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 
 namespace intervote {
 

@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "intervote/region/box_region.hpp"
-#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/cgal/polygon_region.hpp"
 #include "intervote/cgal/polygon_restriction.hpp"
+#include "intervote/region/box_region.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 
 namespace ivcgal {
 

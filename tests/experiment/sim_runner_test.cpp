@@ -10,10 +10,10 @@
 
 #include "intervote/experiment/merge.hpp"
 #include "intervote/experiment/runner.hpp"
+#include "intervote/experiment/trace.hpp"
 #include "intervote/sim/config.hpp"
 #include "intervote/sim/episode.hpp"
 #include "intervote/sim/method.hpp"
-#include "intervote/experiment/trace.hpp"
 #include "support.hpp"
 
 using namespace intervote;

@@ -22,11 +22,11 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
+#include "intervote/error.hpp"
 #include "intervote/geometry/box.hpp"
+#include "intervote/random.hpp"
 #include "intervote/region/box_region.hpp"
 #include "intervote/restriction/box_restriction.hpp"
-#include "intervote/error.hpp"
-#include "intervote/random.hpp"
 
 namespace {
 

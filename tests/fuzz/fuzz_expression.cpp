@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "intervote/geometry/box.hpp"
 #include "intervote/error.hpp"
+#include "intervote/geometry/box.hpp"
 #include "intervote/nlopt/expression.hpp"
 #include "intervote/random.hpp"
 

@@ -25,11 +25,11 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "intervote/geometry/box.hpp"
-#include "intervote/region/box_region.hpp"
 #include "intervote/cgal/polygon_restriction.hpp"
 #include "intervote/error.hpp"
+#include "intervote/geometry/box.hpp"
 #include "intervote/random.hpp"
+#include "intervote/region/box_region.hpp"
 #include "intervote/restriction/restriction.hpp"
 
 namespace {

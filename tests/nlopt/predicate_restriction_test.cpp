@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "intervote/region/box_region.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
+#include "intervote/region/box_region.hpp"
 #include "nlopt_support.hpp"
 
 namespace {

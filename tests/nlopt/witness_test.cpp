@@ -10,9 +10,9 @@
 
 #include <gtest/gtest.h>
 
-#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
 #include "intervote/nlopt/witness.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 #include "nlopt_support.hpp"
 
 namespace {

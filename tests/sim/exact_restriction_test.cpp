@@ -6,8 +6,8 @@
 #include <cmath>
 #include <memory>
 
-#include "intervote/region/box_region.hpp"
 #include "intervote/random.hpp"
+#include "intervote/region/box_region.hpp"
 #include "intervote/restriction/restriction.hpp"
 #include "intervote/sim/behaviors.hpp"
 #include "intervote/sim/config.hpp"

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <memory>
 
+#include "intervote/error.hpp"
 #include "intervote/geometry/box.hpp"
 #include "intervote/region/box_region.hpp"
 #include "intervote/restriction/box_restriction.hpp"
-#include "intervote/error.hpp"
 #include "test_support.hpp"
 
 namespace {

@@ -4,12 +4,12 @@
 
 #include <cmath>
 
+#include "intervote/error.hpp"
 #include "intervote/pipeline/action_selector.hpp"
+#include "intervote/random.hpp"
 #include "intervote/restriction/box_restriction.hpp"
 #include "intervote/vote/clones.hpp"
-#include "intervote/error.hpp"
 #include "intervote/vote/inverse_borda.hpp"
-#include "intervote/random.hpp"
 
 namespace {
 

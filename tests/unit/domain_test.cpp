@@ -4,9 +4,9 @@
 
 #include <limits>
 
-#include "intervote/pipeline/alternative.hpp"
-#include "intervote/geometry/domain.hpp"
 #include "intervote/error.hpp"
+#include "intervote/geometry/domain.hpp"
+#include "intervote/pipeline/alternative.hpp"
 
 namespace {
 

@@ -7,10 +7,10 @@
 #include <memory>
 #include <string>
 
-#include "intervote/pipeline/action_selector.hpp"
-#include "intervote/restriction/box_restriction.hpp"
 #include "intervote/error.hpp"
+#include "intervote/pipeline/action_selector.hpp"
 #include "intervote/pipeline/propose.hpp"
+#include "intervote/restriction/box_restriction.hpp"
 
 namespace {
 

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
+#include "intervote/error.hpp"
 #include "intervote/pipeline/alternative.hpp"
 #include "intervote/vote/ballot.hpp"
-#include "intervote/error.hpp"
 #include "intervote/vote/measure.hpp"
 
 namespace {

@@ -4,8 +4,8 @@
 #include <utility>
 #include <vector>
 
-#include "intervote/geometry/box.hpp"
 #include "intervote/detail/small_vector.hpp"
+#include "intervote/geometry/box.hpp"
 
 namespace intervote {
 

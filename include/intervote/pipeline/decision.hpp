@@ -4,9 +4,9 @@
 #include <optional>
 #include <vector>
 
-#include "intervote/vote/ballot.hpp"
 #include "intervote/geometry/box.hpp"
 #include "intervote/region/region.hpp"
+#include "intervote/vote/ballot.hpp"
 
 namespace intervote {
 

@@ -6,8 +6,8 @@
 #include <string_view>
 #include <vector>
 
-#include "intervote/pipeline/alternative.hpp"
 #include "intervote/geometry/domain.hpp"
+#include "intervote/pipeline/alternative.hpp"
 
 namespace intervote {
 

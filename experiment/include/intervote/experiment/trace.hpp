@@ -17,7 +17,7 @@ inline StepRow step_row(const sim::StepRecord& s) {
   }
   row.lock = s.lock == sim::Lock::no_action ? LockCause::no_action
              : s.lock == sim::Lock::blocked ? LockCause::blocked
-                                       : LockCause::none;
+                                            : LockCause::none;
   row.decision_us = s.decision_us;
   row.agenda = s.agenda;
   return row;

@@ -5,8 +5,8 @@
 
 #include "intervote/detail/small_vector.hpp"
 
-#include "intervote/geometry/box.hpp"
 #include "intervote/cgal/kernel.hpp"
+#include "intervote/geometry/box.hpp"
 #include "intervote/geometry/domain.hpp"
 
 namespace intervote::cgal {
