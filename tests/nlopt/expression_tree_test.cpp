@@ -1,6 +1,7 @@
 // The expression tree's own parser: with muparser (through Expression) as the oracle, random
 // formulas evaluate to the same doubles; errors name the field and the column; ! and angdiff.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -78,7 +79,10 @@ int compare(const intervote::Domain& d, const std::string& text, intervote::Rng&
   const Expression e(d, text);
   const detail::Tree t = detail::parse(d, text, "f");
   EXPECT_EQ(t.predicate, e.is_predicate()) << text;
-  EXPECT_EQ(t.variables, e.variables()) << text;
+  // muparser's optimiser may drop a variable whose term folds to a constant (y^(-log(1)) is
+  // y^0); the tree keeps it. Every variable muparser reads, the tree reads.
+  for (std::size_t v : e.variables())
+    EXPECT_TRUE(std::find(t.variables.begin(), t.variables.end(), v) != t.variables.end()) << text;
   int wrong = 0;
   for (int k = 0; k < n; ++k) {
     const Point x{rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-4, 4)};

@@ -205,8 +205,12 @@ I inverse_cosh(const I& x, const I& z) {
 I inverse_tanh(const I& z) {
   const I zz = meet(z, I(-1, 1));
   if (is_empty(zz)) return zz;
-  return {zz.lower() <= -1 ? -kInf : libm_down(std::atanh(zz.lower())),
-          zz.upper() >= 1 ? kInf : libm_up(std::atanh(zz.upper()))};
+  // A point's tanh is evaluated in double, which saturates: tanh(y) rounds to 1 from y ~ 19.06
+  // on, so a z-bound near ±1 stands for a long range of y. z is widened by the forward rounding
+  // (4 ulps of a value near 1, absolute) before atanh, whose slope there is huge.
+  constexpr double kForward = 0x1p-51;
+  const double lo = zz.lower() - kForward, hi = zz.upper() + kForward;
+  return {lo <= -1 ? -kInf : libm_down(std::atanh(lo)), hi >= 1 ? kInf : libm_up(std::atanh(hi))};
 }
 
 I inverse_acosh(const I& z) {
