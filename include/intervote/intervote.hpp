@@ -32,6 +32,7 @@
 #include "intervote/restriction/feasible.hpp"
 #include "intervote/restriction/inequality.hpp"
 #include "intervote/restriction/restriction.hpp"
+#include "intervote/restriction/separator.hpp"
 #include "intervote/select/fallback.hpp"
 #include "intervote/select/point_selector.hpp"
 #include "intervote/select/point_selectors.hpp"

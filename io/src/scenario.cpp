@@ -1,6 +1,7 @@
 #include "intervote/io/scenario.hpp"
 
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "intervote/arbiter/arbiter.hpp"
@@ -233,13 +234,21 @@ ordered_json to_json(const Scenario& s, const Decision& dec) {
   ordered_json agenda = ordered_json::array();
   for (std::size_t i = 0; i < dec.agenda.size(); ++i) {
     const AgendaItem& item = dec.agenda[i];
-    ordered_json hull = ordered_json::object();
-    for (std::size_t c = 0; c < d.size(); ++c)
-      hull[d[c].name] = {json_number(item.hull[c].lo), json_number(item.hull[c].hi)};
+    const auto bounds = [&](const Box& b) {
+      ordered_json h = ordered_json::object();
+      for (std::size_t c = 0; c < d.size(); ++c)
+        h[d[c].name] = {json_number(b[c].lo), json_number(b[c].hi)};
+      return h;
+    };
     agenda.push_back({{"id", i},
                       {"from", s.behaviors[item.behavior].name},
-                      {"hull", hull},
+                      {"hull", bounds(item.hull)},
                       {"kind", std::string(item.region->kind())}});
+    // A paving's hull is an outer one: what is proved lies within its inner hull (null: nothing
+    // proved), the true hull between the two. Written only when they differ.
+    const std::optional<Box> inner = item.region->inner_hull();
+    if (!inner || *inner != item.hull)
+      agenda.back()["inner_hull"] = inner ? bounds(*inner) : ordered_json(nullptr);
   }
   out["agenda"] = std::move(agenda);
   ordered_json ballots = ordered_json::array();

@@ -9,6 +9,7 @@
 #include "intervote/region/box_region.hpp"
 #include "intervote/region/connected.hpp"
 #include "intervote/restriction/box_restriction.hpp"
+#include "intervote/restriction/separator.hpp"
 
 namespace intervote {
 
@@ -35,10 +36,13 @@ double split_point(const Component& c, const Interval& v) {
   const double w = c.width();
   const double lo = v.lo, hi = v.lo + width(c, v);  // an arc unrolled past the seam
   const double u = (lo - c.min) / w;
-  for (int j = 0; j <= 60; ++j) {
+  // Past 2^-50 of the width the grid is finer than the bounds' doubles (and k + 1 == k).
+  for (int j = 0; j <= 50; ++j) {
     const double n = std::ldexp(1.0, j);
-    // The first grid point above lo (u * n is rounded: try one below too).
-    for (double k = std::floor(u * n); k <= std::floor(u * n) + 1; ++k) {
+    // The first grid point above lo: u * n is rounded and lo may be a grid point itself, so it
+    // is the first, second or third from floor(u * n).
+    const double first = std::floor(u * n);
+    for (double k = first; k <= first + 2; ++k) {
       const double p = c.min + w * std::ldexp(k, -j);
       if (!(p > lo)) continue;
       if (!(p < hi)) break;
@@ -168,39 +172,185 @@ void PavedRegion::settle(Box b) {
   }
 }
 
+namespace {
+
+// Part of a cell on its way through the constraints' separators: `box` holds what may be in
+// the set, `outer` (when not empty) the outer parts of several boxes a disjunction left within
+// it, `inner` the parts where some constraint may fail (the rest of `box` is proved).
+struct Separating {
+  Box box;
+  BoxList outer;
+  BoxList inner;
+};
+
+// Past this many boxes a side is replaced by its hull (sound: the hull holds them all).
+constexpr std::size_t kMaxParts = 16;
+
+void clip_all(const Domain& d, const BoxList& boxes, const Box& to, BoxList& out) {
+  for (const Box& b : boxes)
+    intersect(d, b, to, out);
+}
+
+void cap(const Domain& d, BoxList& boxes) {
+  if (boxes.size() > kMaxParts) boxes = BoxList{hull(d, boxes)};
+}
+
+// Whether some component of b is narrower than 9/10 of the same component of `from`: a
+// contraction worth separating again before a bisection.
+bool shrank(const Domain& d, const Box& b, const Box& from) {
+  for (std::size_t i = 0; i < d.size(); ++i)
+    if (width(d[i], b[i]) < 0.9 * width(d[i], from[i])) return true;
+  return false;
+}
+
+// Whether some box of `boxes` meets x (closed).
+bool meets_any(const Domain& d, const BoxList& boxes, const Box& x) {
+  return std::any_of(boxes.begin(), boxes.end(), [&](const Box& b) { return intersects(d, b, x); });
+}
+
+}  // namespace
+
+void PavedRegion::separate(const Box& b, BoxList& proved, BoxList& undecided) const {
+  const Domain& d = domain();
+  proved.clear();
+  undecided.clear();
+  const Verdict base = base_->classify(b);
+  if (base == Verdict::outside) return;
+  std::vector<Separating> parts{{b, {}, {}}};
+  if (base == Verdict::boundary) parts.front().inner.push_back(b);
+  std::vector<Separating> next;
+  BoxList outer, inner, clipped;
+  for (const RestrictionPtr& r : constraints_) {
+    next.clear();
+    const Separator* sep = r->separator();
+    for (Separating& p : parts) {
+      if (!sep) {
+        const Verdict v = r->classify(p.box);
+        if (v == Verdict::outside) continue;
+        if (v == Verdict::boundary) p.inner = BoxList{p.box};
+        next.push_back(std::move(p));
+        continue;
+      }
+      sep->separate(p.box, outer, inner);
+      if (outer.empty()) continue;  // proved outside
+      for (Box& u : inner)
+        p.inner.push_back(std::move(u));
+      if (outer.size() == 1) {
+        // A contraction: the part shrinks to it, its other boxes with it.
+        if (outer.front() != p.box) {
+          Separating c{std::move(outer.front()), {}, {}};
+          clip_all(d, p.outer, c.box, c.outer);
+          clip_all(d, p.inner, c.box, c.inner);
+          p = std::move(c);
+        }
+      } else if (p.outer.empty()) {
+        p.outer = std::move(outer);
+      } else {
+        // Two disjunctions: their parts meet pairwise.
+        clipped.clear();
+        for (const Box& o : outer)
+          clip_all(d, p.outer, o, clipped);
+        if (clipped.empty()) continue;
+        p.outer = std::move(clipped);
+      }
+      cap(d, p.outer);
+      cap(d, p.inner);
+      next.push_back(std::move(p));
+    }
+    std::swap(parts, next);
+  }
+  // What no inner part holds is proved (cut off with the box algebra, as the box path cuts);
+  // each inner part, within the outer parts, is left undecided (disjoint from the proved
+  // boxes' interiors and from each other).
+  BoxList left, rest, piece;
+  for (Separating& p : parts) {
+    left = BoxList{p.box};
+    for (const Box& u : p.inner) {
+      piece.clear();
+      clip_all(d, left, u, piece);
+      for (Box& x : piece) {
+        if (p.outer.empty()) {
+          undecided.push_back(std::move(x));
+          continue;
+        }
+        // Within the outer parts, each counted once.
+        BoxList seen;
+        for (const Box& o : p.outer) {
+          BoxList in;
+          intersect(d, x, o, in);
+          for (const Box& y : seen) {
+            BoxList cut;
+            if (forbid_boxes(d, as_span(in), y, cut)) in = std::move(cut);
+          }
+          for (Box& z : in)
+            undecided.push_back(std::move(z));
+          seen.push_back(o);
+        }
+      }
+      if (forbid_boxes(d, as_span(left), u, rest)) std::swap(left, rest);
+      if (left.empty()) break;
+    }
+    for (Box& x : left)
+      proved.push_back(std::move(x));
+  }
+  // An undecided face that the proved boxes and the full undecided ones cover adds nothing to
+  // the set's closure (the face of a restriction's bound between two proved boxes).
+  if (dimension(b) == 0) return;
+  BoxList cover;
+  for (const Box& x : proved)
+    cover.push_back(x);
+  for (const Box& u : undecided)
+    if (dimension(u) == dimension(b)) cover.push_back(u);
+  const auto covered = [&](const Box& u) {
+    if (dimension(u) == dimension(b)) return false;
+    BoxList uncovered{u}, remainder;
+    for (const Box& x : cover) {
+      if (!meets_any(d, uncovered, x)) continue;
+      if (forbid_boxes(d, as_span(uncovered), x, remainder)) std::swap(uncovered, remainder);
+      if (uncovered.empty()) return true;
+    }
+    return false;
+  };
+  undecided.erase(std::remove_if(undecided.begin(), undecided.end(), covered), undecided.end());
+}
+
 void PavedRegion::pave(std::vector<Box> start) {
   // Breadth first, so that the cell budget refines the whole region evenly.
   const Domain& d = domain();
   std::deque<Box> todo(start.begin(), start.end());
+  BoxList proved, undecided;
   while (!todo.empty()) {
-    Box b = std::move(todo.front());
+    const Box b = std::move(todo.front());
     todo.pop_front();
-    const Verdict v = judge(b);
-    if (v == Verdict::outside) continue;
-    if (v == Verdict::inside) {
-      cells_.push_back({std::move(b), true});
-      continue;
-    }
-    // The widest side relative to its component.
-    std::size_t widest = 0;
-    double most = -1;
-    for (std::size_t i = 0; i < d.size(); ++i) {
-      const double w = width(d[i], b[i]) / d[i].width();
-      if (w > most) {
-        most = w;
-        widest = i;
+    separate(b, proved, undecided);
+    for (Box& x : proved)
+      cells_.push_back({std::move(x), true});
+    for (Box& u : undecided) {
+      // The widest side relative to its component.
+      std::size_t widest = 0;
+      double most = -1;
+      for (std::size_t i = 0; i < d.size(); ++i) {
+        const double w = width(d[i], u[i]) / d[i].width();
+        if (w > most) {
+          most = w;
+          widest = i;
+        }
       }
+      if (most <= options_.tolerance || cells_.size() + todo.size() + 2 > options_.max_cells) {
+        settle(std::move(u));
+        continue;
+      }
+      if (shrank(d, u, b)) {  // contracted: separate it again before splitting it
+        todo.push_back(std::move(u));
+        continue;
+      }
+      const auto [left, right] = halves(d[widest], u[widest]);
+      Box other = u;
+      u[widest] = left;
+      other[widest] = right;
+      todo.push_back(std::move(u));
+      todo.push_back(std::move(other));
     }
-    if (most <= options_.tolerance || cells_.size() + todo.size() + 2 > options_.max_cells) {
-      settle(std::move(b));
-      continue;
-    }
-    const auto [left, right] = halves(d[widest], b[widest]);
-    Box other = b;
-    b[widest] = left;
-    other[widest] = right;
-    todo.push_back(std::move(b));
-    todo.push_back(std::move(other));
   }
 }
 
@@ -279,6 +429,21 @@ Box PavedRegion::hull() const {
   boxes.reserve(cells_.size());
   for (const Cell& c : cells_)
     boxes.push_back(c.box);
+  return intervote::hull(domain(), boxes);
+}
+
+std::optional<Box> PavedRegion::inner_hull() const {
+  std::vector<Box> boxes;
+  for (const Cell& c : cells_)
+    if (c.proved) boxes.push_back(c.box);
+  for (const std::optional<Point>& w : piece_witness_)
+    if (w) {
+      Box b;
+      for (double x : *w)
+        b.push_back({x, x});
+      boxes.push_back(std::move(b));
+    }
+  if (boxes.empty()) return std::nullopt;
   return intervote::hull(domain(), boxes);
 }
 
@@ -390,7 +555,7 @@ std::optional<Point> PavedRegion::sample(Rng& rng) const {
       p[i] = c.box[i].degenerate()
                  ? c.box[i].lo
                  : wrap(d[i], rng.uniform(c.box[i].lo, c.box[i].lo + width(d[i], c.box[i])));
-    if (c.proved || in_set(p)) return p;  // p lies in cell c
+    if (in_set(p)) return p;  // p lies in cell c (proved: the set in real arithmetic)
   }
   // A piece decided by its witness alone may be too thin for rejection: its witness.
   for (const std::optional<Point>& w : piece_witness_)
@@ -398,19 +563,59 @@ std::optional<Point> PavedRegion::sample(Rng& rng) const {
   return std::nullopt;
 }
 
+std::optional<Point> PavedRegion::toward_centre(const Box& cell, const Point& p,
+                                                bool search) const {
+  const Domain& d = domain();
+  Point m = midpoint(d, cell);
+  if (!in_set(m)) return std::nullopt;
+  if (!search) return m;
+  // Bisection on the segment from p (not in the set) to the centre (in it), unrolled along the
+  // cell's arcs: the last point found in the set is within 2^-40 of the segment from the edge.
+  Point lo(d.size()), span(d.size()), q(d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const double from = cell[i].lo;
+    const auto along = [&](double v) {
+      if (!d[i].circular) return v - from;
+      const double u = std::fmod(v - from, d[i].width());  // forward along the arc
+      return u < 0 ? u + d[i].width() : u;
+    };
+    lo[i] = along(p[i]);
+    span[i] = along(m[i]) - lo[i];
+  }
+  double out = 0, in = 1;
+  for (int k = 0; k < 40; ++k) {
+    const double t = (out + in) / 2;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      const double v = cell[i].lo + lo[i] + t * span[i];
+      q[i] = d[i].circular ? wrap(d[i], v) : v;
+    }
+    if (in_set(q)) {
+      in = t;
+      m = q;
+    } else {
+      out = t;
+    }
+  }
+  return m;
+}
+
 std::optional<Point> PavedRegion::nearest(const Point& x) const {
   if (contains(x)) return x;
-  // The nearest point of a proved cell is exact; of a boundary cell, kept only if it is in the
-  // set (else the cell's centre, if that is): within the paving's tolerance of the true answer.
+  // The nearest point of each cell when the set holds it, else the point nearest to it on the
+  // way to the cell's centre that the set holds: exact for a proved cell but within rounding of
+  // the boundary (a proved cell may end on the boundary in real arithmetic, where the double
+  // evaluation of a restriction can round either way), within the paving's tolerance for a
+  // boundary cell.
   const Domain& d = domain();
   std::optional<Point> best;
   double best_d = 0;
   for (const Cell& c : cells_) {
     Point p = intervote::nearest(d, c.box, x);
     // p, then the centre, lie in cell c: the set's membership is the question.
-    if (!c.proved && !in_set(p)) {
-      p = midpoint(d, c.box);
-      if (!in_set(p)) continue;
+    if (!in_set(p)) {
+      std::optional<Point> q = toward_centre(c.box, p, c.proved);
+      if (!q) continue;
+      p = std::move(*q);
     }
     const double dist = normalized_distance(d, p, x);
     if (!best || dist < best_d) {

@@ -44,6 +44,17 @@ Verdict BoxRestriction::classify(const Box& b) const {
   return inside(d, b, form_.box) ? Verdict::outside : Verdict::boundary;
 }
 
+void BoxRestriction::separate(const Box& b, BoxList& outer, BoxList& inner) const {
+  const Domain& d = *domain_;
+  outer.clear();
+  inner.clear();
+  // keep K: admitted b ∩ K, the rest cl(b \ K); forbid R: the other way round.
+  BoxList& in = form_.mode == Mode::keep ? outer : inner;
+  BoxList& out = form_.mode == Mode::keep ? inner : outer;
+  intersect(d, b, form_.box, in);
+  subtract(d, b, form_.box, out);
+}
+
 double BoxRestriction::clearance(const Domain& d, const Point& x) const {
   if (!admits(x)) return 0.0;
   if (form_.mode == Mode::forbid)

@@ -1,15 +1,16 @@
-// The cross-path property through the nonlinear route: random box-only scenarios
-// decide the same through the box path (BoxRestriction) and the nonlinear path (the same boxes
-// written as predicate strings, PredicateRestriction, the core's paving): the same pieces (hulls
-// equal, exactly), the same measure, the same sets point by point, and the same decision
-// (agenda hulls, scores, winner, action).
+// The cross-path property through the nonlinear route: random box-only scenarios decide the
+// same through the box path (BoxRestriction) and the nonlinear path (the same boxes written as
+// predicate strings, PredicateRestriction, the core's paving driven by the predicates'
+// separators): the same pieces (hulls equal, exactly), the same measure, the same sets point by
+// point, and the same decision (agenda hulls, scores, winner, action), bit for bit.
 //
-// Why exactly: the paving cuts cells at points of the domain's dyadic grid and turns a boundary
-// cell that the set only touches into its face. The scenarios put proposal bounds on the grid
-// min + width * k / 16 and restriction bounds on the odd points min + width * (2m + 1) / 64 (the
-// level of the default tolerance 1/64, never a proposal bound), so every bound is a cell face.
-// Two components: the default cell budget (2048) covers the boundaries of a plane at that
-// tolerance, not of a 3-d box.
+// Why exactly: a predicate whose atoms bound single components is contracted to the box
+// algebra's bounds (selected, never computed), its disjunctions kept apart, and the paving cuts
+// what the separator proves with the box algebra itself. Bounds are arbitrary doubles (not on
+// any grid of the paving), in two and three components, linear and circular, kept and
+// forbidden. Two restrictions never share a bound (where the routes differ by design on a
+// lower-dimensional part: Table 1 removes a point [3, 3] hit by [3, 5], the predicate's closed
+// set keeps it).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,7 +42,7 @@ struct Gen {
 
 std::shared_ptr<const Domain> random_domain(Gen& g) {
   std::vector<Component> cs;
-  const long n = g.chance(0.15) ? 1 : 2;
+  const long n = g.chance(0.1) ? 1 : g.chance(0.6) ? 2 : 3;
   for (long k = 0; k < n; ++k) {
     const std::string name = "c" + std::to_string(k);
     if (g.chance(0.4)) {
@@ -49,60 +50,55 @@ std::shared_ptr<const Domain> random_domain(Gen& g) {
                                  : Component{name, -180, 180, true});
     } else {
       const double lo = static_cast<double>(g.integer(-5, 5));
-      cs.push_back({name, lo, lo + std::ldexp(1.0, static_cast<int>(g.integer(2, 4))), false});
+      cs.push_back({name, lo, lo + static_cast<double>(g.integer(1, 20)) * 0.7, false});
     }
   }
   return std::make_shared<const Domain>(std::move(cs));
 }
 
-// min + width * k / n.
-double grid(const Component& c, long k, int n) {
-  return c.min + c.width() * static_cast<double>(k) / n;
+// A value of c's range [min, max) at a uniform fraction u (no grid: any double).
+double at(const Component& c, double u) {
+  const double x = c.min + c.width() * u;
+  return c.circular && x >= c.max ? c.min : x;
 }
 
 Box random_proposal(Gen& g, const Domain& d) {
   Box b;
   for (const Component& c : d.components()) {
-    const double r = g.chance(0.15) ? 0 : 1;
-    if (r == 0) {
+    if (g.chance(0.15)) {
       b.push_back({c.min, c.max});
-    } else if (!c.circular) {
-      const long x = g.integer(0, 16), y = g.chance(0.1) ? x : g.integer(0, 16);
-      b.push_back({grid(c, std::min(x, y), 16), grid(c, std::max(x, y), 16)});
+      continue;
+    }
+    const double x = at(c, g.rng.uniform()), y = g.chance(0.1) ? x : at(c, g.rng.uniform());
+    if (!c.circular) {
+      b.push_back({std::min(x, y), std::max(x, y)});
     } else {
-      const long lo = g.integer(0, 15), w = g.chance(0.1) ? 0 : g.integer(1, 15);
-      const long hi = lo + w > 16 ? lo + w - 16 : lo + w;  // the seam as max, as stored
-      b.push_back({grid(c, lo, 16), grid(c, hi, 16)});
+      b.push_back({x, y});  // an arc from x to y, through the seam when y < x
     }
   }
   return b;
 }
 
-// Named bounds of the restriction number `r` on the odd points (2r + 1) + 16m of the 1/64 grid:
-// no two restrictions share a bound, so no lower-dimensional part is left on a restriction's
-// boundary (where the two routes differ by design: Table 1 removes a point [3, 3] hit by
-// [3, 5], the predicate's closed set keeps it). Linear bounds may reach past the domain, arcs
-// may pass through the seam.
-std::vector<std::pair<std::string, Interval>> random_bounds(Gen& g, const Domain& d, bool keep,
-                                                            long r) {
+// Named bounds of one restriction: arbitrary doubles, reaching past the domain at times (a
+// linear bound), through the seam at times (an arc).
+std::vector<std::pair<std::string, Interval>> random_bounds(Gen& g, const Domain& d, bool keep) {
   std::vector<std::pair<std::string, Interval>> out;
-  const long residue = 2 * (r % 8) + 1;
   for (const Component& c : d.components()) {
-    if (!g.chance(0.75)) continue;
-    const long len = 16 * (keep ? g.integer(1, 3) : g.integer(1, 2));  // in 64ths
+    if (!g.chance(0.7)) continue;
+    const double len = (keep ? 0.2 + 0.6 * g.rng.uniform() : 0.05 + 0.4 * g.rng.uniform());
     if (!c.circular) {
-      const long lo = 16 * g.integer(-1, 3) + residue;
-      out.push_back({c.name, {grid(c, lo, 64), grid(c, lo + len, 64)}});
+      const double lo = c.min + c.width() * (1.2 * g.rng.uniform() - 0.1);
+      out.push_back({c.name, {lo, lo + len * c.width()}});
     } else {
-      const long lo = 16 * g.integer(0, 3) + residue;
-      long hi = lo + len;
-      if (hi >= 64) hi -= 64;
-      out.push_back({c.name, {grid(c, lo, 64), grid(c, hi, 64)}});
+      const double lo = at(c, g.rng.uniform());
+      double hi = lo + len * c.width();
+      if (hi >= c.max) hi -= c.width();
+      out.push_back({c.name, {lo, hi}});
     }
   }
   if (out.empty()) {
     const Component& c = d[0];
-    out.push_back({c.name, {grid(c, 16 + residue, 64), grid(c, 32 + residue, 64)}});
+    out.push_back({c.name, {at(c, 0.3 * g.rng.uniform()), at(c, 0.5 + 0.4 * g.rng.uniform())}});
   }
   return out;
 }
@@ -147,17 +143,25 @@ std::string describe(const Box& b) {
   return s;
 }
 
-// A point on the 1/128 grid (on every bound, seam and edge, and between them).
-Point random_point(Gen& g, const Domain& d) {
+// A point anywhere, or on a bound of one of the boxes (where the two routes must agree too).
+Point random_point(Gen& g, const Domain& d, const std::vector<Box>& boxes) {
   Point p;
-  for (const Component& c : d.components())
-    p.push_back(grid(c, g.integer(0, c.circular ? 127 : 128), 128));
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const Component& c = d[i];
+    double x = at(c, g.rng.uniform());
+    if (!boxes.empty() && g.chance(0.3)) {
+      const Interval& v = boxes[g.rng.index(boxes.size())][i];
+      x = g.chance(0.5) ? v.lo : v.hi;
+    }
+    if (!c.circular) x = std::clamp(x, c.min, c.max);
+    p.push_back(wrap(c, x));
+  }
   return p;
 }
 
 TEST(NonlinearCrossPath, RegionsPiecesAndMeasureAgree) {
   int compared = 0, paved = 0, split = 0, thin = 0;
-  for (std::uint64_t seed = 1; seed <= 600; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 1200; ++seed) {
     Gen g(seed * 7727);
     const auto dp = random_domain(g);
     const Domain& d = *dp;
@@ -167,7 +171,7 @@ TEST(NonlinearCrossPath, RegionsPiecesAndMeasureAgree) {
     const long nr = g.integer(1, 3);
     for (long r = 0; r < nr; ++r) {
       const bool keep = g.chance(0.3);
-      boxes.push_back(BoxRestriction::from_bounds(dp, random_bounds(g, d, keep, r),
+      boxes.push_back(BoxRestriction::from_bounds(dp, random_bounds(g, d, keep),
                                                   keep ? BMode::keep : BMode::forbid));
       predicates.push_back(twin(dp, *boxes.back()));
     }
@@ -192,17 +196,20 @@ TEST(NonlinearCrossPath, RegionsPiecesAndMeasureAgree) {
     if (ha.size() > 1) ++split;
     if (!a->empty() && a->measure() == 0) ++thin;
     EXPECT_NEAR(a->measure(), b->measure(), 1e-9 * std::max(1.0, a->measure()));
+    std::vector<Box> bounds{proposal};
+    for (const auto& r : boxes)
+      bounds.push_back(r->box());
     for (int k = 0; k < 60; ++k) {
-      const Point p = random_point(g, d);
+      const Point p = random_point(g, d, bounds);
       ASSERT_EQ(a->contains(p), b->contains(p)) << "at " << p[0];
       for (std::size_t r = 0; r < boxes.size(); ++r)
         ASSERT_EQ(boxes[r]->admits(p), predicates[r]->admits(p)) << "restriction " << r;
     }
     if (::testing::Test::HasFailure()) break;
   }
-  EXPECT_GT(paved, 250);  // the others: a restriction proved to hold on the whole hull
-  EXPECT_GT(split, 40);
-  EXPECT_GT(thin, 5);
+  EXPECT_GT(paved, 500);  // the others: a restriction proved to hold on the whole hull
+  EXPECT_GT(split, 100);
+  EXPECT_GT(thin, 100);
   std::cout << compared << " scenarios, " << paved << " paved regions, " << split << " split, "
             << thin << " lower-dimensional\n";
 }
@@ -212,13 +219,12 @@ TEST(NonlinearCrossPath, DecisionsAgree) {
   const SplitPolicy splits[] = {SplitPolicy::pieces, SplitPolicy::whole, SplitPolicy::best_piece};
   const Measure measures[] = {Measure::hausdorff, Measure::dissemblance, Measure::median};
   int decided = 0, locked = 0, paved_winners = 0;
-  for (std::uint64_t seed = 1; seed <= 300; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 1200; ++seed) {
     Gen g(seed * 6007 + 3);
     const auto dp = random_domain(g);
     const Domain& d = *dp;
     std::vector<Behavior> box_path, nonlinear_path;
     std::vector<RestrictionPtr> all;
-    long rank = 0;
     const long nb = g.integer(1, 4);
     for (long k = 0; k < nb; ++k) {
       Behavior bb{"b" + std::to_string(k), {}, {}};
@@ -236,7 +242,7 @@ TEST(NonlinearCrossPath, DecisionsAgree) {
       const long nr = g.integer(0, 2);
       for (long r = 0; r < nr; ++r) {
         const bool keep = g.chance(0.25);
-        auto box = BoxRestriction::from_bounds(dp, random_bounds(g, d, keep, rank++),
+        auto box = BoxRestriction::from_bounds(dp, random_bounds(g, d, keep),
                                                keep ? BMode::keep : BMode::forbid);
         bb.restrictions.push_back(box);
         nb_.restrictions.push_back(twin(dp, *box));
@@ -253,7 +259,7 @@ TEST(NonlinearCrossPath, DecisionsAgree) {
     o.preference.measure = measures[g.integer(0, 2)];
     o.vote.tiebreak = g.chance(0.5) ? TieBreak::first : TieBreak::random;
     o.vote.seed = seed;
-    const Point current = random_point(g, d);
+    const Point current = random_point(g, d, {});
     const ActionSelector selector(dp, o);
     const Decision da = selector.decide(box_path, current);
     const Decision db = selector.decide(nonlinear_path, current);
@@ -281,8 +287,8 @@ TEST(NonlinearCrossPath, DecisionsAgree) {
     EXPECT_EQ(*da.action, *db.action);
     if (::testing::Test::HasFailure()) break;
   }
-  EXPECT_GT(decided, 150);
-  EXPECT_GT(paved_winners, 80);
+  EXPECT_GT(decided, 900);
+  EXPECT_GT(paved_winners, 600);
   std::cout << decided << " decisions, " << locked << " locked, " << paved_winners
             << " won by paved regions\n";
 }

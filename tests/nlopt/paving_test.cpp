@@ -1,5 +1,7 @@
-// Predicates through the core's paving: the s * tan(h) < 10 scenario end to end, and NLopt's
-// witness search deciding a piece smaller than a paving cell.
+// Predicates through the core's paving, driven by their separators: the s * tan(h) < 10
+// scenario end to end with its hull on the boundary, a forbidden slab thinner than a cell, the
+// seam, undefined points, and NLopt's witness search deciding a piece smaller than a paving cell
+// (for a callable, which has no contractors).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,12 +32,13 @@ TEST(PredicatePaving, SpeedTimesTanHeadingBelowTen) {
   const RegionPtr r = keep->apply(std::make_shared<BoxRegion>(d, Box{{10, 20}, {0, 80}}));
   ASSERT_EQ(r->pieces().size(), 1u);
   EXPECT_EQ(r->undecided(), 0u);
+  // The cell holding the hull's end is contracted onto the boundary (speed >= 10 bounds the
+  // heading's tangent by 1): within rounding of 45, not a cell past it.
   const Box h = r->hull();
-  const double cell = 80.0 / 64;  // the paving's tolerance on heading
   EXPECT_EQ(h[0], (Interval{10, 20}));
   EXPECT_EQ(h[1].lo, 0.0);
   EXPECT_GE(h[1].hi, 45.0);
-  EXPECT_LE(h[1].hi, 45.0 + cell);
+  EXPECT_LE(h[1].hi, 45.0 + 1e-9);
   EXPECT_TRUE(r->contains({10, 44.9}));
   EXPECT_FALSE(r->contains({10, 45.1}));
   EXPECT_TRUE(r->contains({20, 26.5}));
@@ -60,9 +63,15 @@ TEST(PredicatePaving, SpeedTimesTanHeadingBelowTen) {
 TEST(PredicatePaving, WitnessSearchDecidesAPieceSmallerThanACell) {
   const auto d = motion();
   // A square of side 2e-3 around (3.3, 7.7): far smaller than a cell (20/64 x 80/64), so no
-  // cell is proved inside and no centre lies in it; NLopt's search finds a point.
-  const auto keep = PredicateRestriction::from_expression(
-      d, "abs(speed - 3.3) < 0.001 && abs(heading - 7.7) < 0.001",
+  // cell is proved inside and no centre lies in it; NLopt's search finds a point. A callable
+  // (a predicate string's contractors would cut the square out exactly).
+  const auto keep = PredicateRestriction::from_callable(
+      d,
+      [](auto x) {
+        using std::abs;
+        using std::max;
+        return max(abs(x[0] - 3.3) - 0.001, abs(x[1] - 7.7) - 0.001);
+      },
       PredicateRestriction::Mode::keep);
   const RegionPtr r = keep->apply(std::make_shared<BoxRegion>(d, Box{{0, 20}, {0, 80}}));
   ASSERT_FALSE(r->empty());
@@ -89,7 +98,7 @@ TEST(PredicatePaving, SpeedTimesTanThroughTheSeam) {
   EXPECT_EQ(h[0], (Interval{10, 20}));
   EXPECT_EQ(h[1].lo, 330.0);
   EXPECT_GE(h[1].hi, 45.0);
-  EXPECT_LE(h[1].hi, 45.0 + 360.0 / 64);
+  EXPECT_LE(h[1].hi, 45.0 + 1e-9);
   EXPECT_TRUE(r->contains({15, 350}));
   EXPECT_TRUE(r->contains({15, 0}));
   EXPECT_TRUE(r->contains({12, 39}));   // 12 tan 39 = 9.72
@@ -112,6 +121,104 @@ TEST(PredicatePaving, SpeedTimesTanThroughTheSeam) {
       EXPECT_TRUE(t < 10.0 + 1e-9) << method << " " << a[0] << ", " << a[1];
     }
   }
+}
+
+std::vector<Box> piece_hulls(const RegionPtr& r) {
+  std::vector<Box> out;
+  for (const RegionPtr& p : r->pieces())
+    out.push_back(p->hull());
+  return out;
+}
+
+// A forbidden slab far thinner than a cell (c0 in [7.08, 7.26], a cell is 10/64 wide) splits the
+// alternative into the two pieces the box algebra gives, exactly.
+TEST(PredicatePaving, AThinForbiddenSlabSplitsTheAlternative) {
+  const auto d = std::make_shared<const Domain>(
+      std::vector<Component>{{"c0", 0, 10, false}, {"c1", 0, 10, false}});
+  const auto slab = PredicateRestriction::from_expression(d, "c0 >= 7.08 && c0 <= 7.26",
+                                                          PredicateRestriction::Mode::forbid);
+  const auto alternative = std::make_shared<BoxRegion>(d, Box{{4.05, 9.92}, {2, 3}});
+  const RegionPtr r = slab->apply(alternative);
+  EXPECT_EQ(r->undecided(), 0u);
+  EXPECT_EQ(piece_hulls(r), (std::vector<Box>{{{4.05, 7.08}, {2, 3}}, {{7.26, 9.92}, {2, 3}}}));
+  EXPECT_FALSE(r->contains({7.1, 2.5}));
+  EXPECT_TRUE(r->contains({7.08, 2.5}));
+  EXPECT_TRUE(r->contains({7.26, 2.5}));
+  // Every cell is proved: the paving is the box algebra's answer.
+  for (const auto& c : dynamic_cast<const PavedRegion&>(*r).paving())
+    EXPECT_TRUE(c.proved);
+  EXPECT_DOUBLE_EQ(r->measure(), (7.08 - 4.05) + (9.92 - 7.26));
+}
+
+// A bound written as a predicate gives the box path's hull: [31.46, 39.18] kept under
+// c1 >= 39.18 && c1 <= 56.2 forbidden, not a cell wider.
+TEST(PredicatePaving, ABoxWrittenAsAPredicateGivesTheBoxHull) {
+  const auto d = std::make_shared<const Domain>(
+      std::vector<Component>{{"c0", 0, 10, false}, {"c1", 0, 100, false}});
+  const auto alternative = std::make_shared<BoxRegion>(d, Box{{1, 2}, {31.46, 47.5}});
+  const RegionPtr r = PredicateRestriction::from_expression(d, "c1 >= 39.18 && c1 <= 56.2",
+                                                            PredicateRestriction::Mode::forbid)
+                          ->apply(alternative);
+  EXPECT_EQ(piece_hulls(r), (std::vector<Box>{{{1, 2}, {31.46, 39.18}}}));
+  const RegionPtr k = PredicateRestriction::from_expression(d, "c1 >= 39.18 && c1 <= 56.2",
+                                                            PredicateRestriction::Mode::keep)
+                          ->apply(alternative);
+  EXPECT_EQ(piece_hulls(k), (std::vector<Box>{{{1, 2}, {39.18, 47.5}}}));
+}
+
+// Across the seam: heading < 10 || heading > 350 and abs(angdiff(heading, 0)) < 10 both keep the
+// arc [350, 10] as one piece, exactly; forbidding it keeps [10, 350].
+TEST(PredicatePaving, TheSeamIsExact) {
+  const auto d = std::make_shared<const Domain>(
+      std::vector<Component>{{"speed", 0, 5, false}, {"heading", 0, 360, true}});
+  const auto alternative = std::make_shared<BoxRegion>(d, Box{{1, 2}, {0, 360}});
+  for (const char* text : {"heading < 10 || heading > 350", "abs(angdiff(heading, 0)) < 10"}) {
+    SCOPED_TRACE(text);
+    const RegionPtr keep =
+        PredicateRestriction::from_expression(d, text, PredicateRestriction::Mode::keep)
+            ->apply(alternative);
+    EXPECT_EQ(keep->undecided(), 0u);
+    EXPECT_EQ(piece_hulls(keep), (std::vector<Box>{{{1, 2}, {350, 10}}}));
+    EXPECT_TRUE(keep->contains({1.5, 0}));
+    EXPECT_TRUE(keep->contains({1.5, 355}));
+    EXPECT_FALSE(keep->contains({1.5, 11}));
+    const RegionPtr forbid =
+        PredicateRestriction::from_expression(d, text, PredicateRestriction::Mode::forbid)
+            ->apply(alternative);
+    EXPECT_EQ(piece_hulls(forbid), (std::vector<Box>{{{1, 2}, {10, 350}}}));
+  }
+  // An arc through the seam contracted from both ends: angdiff(heading, 90) in [-100, -80]
+  // is heading in [350, 10] again.
+  const RegionPtr shifted = PredicateRestriction::from_expression(
+                                d, "angdiff(heading, 90) >= -100 && angdiff(heading, 90) <= -80",
+                                PredicateRestriction::Mode::keep)
+                                ->apply(std::make_shared<BoxRegion>(d, Box{{1, 2}, {300, 60}}));
+  ASSERT_EQ(piece_hulls(shifted).size(), 1u);
+  const Box h = shifted->hull();
+  EXPECT_NEAR(h[1].lo, 350, 1e-9);
+  EXPECT_NEAR(h[1].hi, 10, 1e-9);
+}
+
+// Where the predicate is undefined nothing is proved: sqrt(speed - 5) <= 3 keeps speed in [5, 14]
+// and no cell below 5 is proved, although the complement's contractor drops those points too.
+TEST(PredicatePaving, UndefinedPointsAreNeverProved) {
+  const auto d = motion();
+  const RegionPtr r = PredicateRestriction::from_expression(d, "sqrt(speed - 5) <= 3",
+                                                            PredicateRestriction::Mode::keep)
+                          ->apply(std::make_shared<BoxRegion>(d, Box{{0, 20}, {0, 10}}));
+  const Box h = r->hull();
+  EXPECT_NEAR(h[0].lo, 5, 1e-9);
+  EXPECT_NEAR(h[0].hi, 14, 1e-9);
+  EXPECT_LE(h[0].lo, 5.0);
+  EXPECT_GE(h[0].hi, 14.0);
+  for (const auto& c : dynamic_cast<const PavedRegion&>(*r).paving())
+    if (c.proved) {
+      EXPECT_GE(c.box[0].lo, 5.0);
+    }
+  EXPECT_FALSE(r->contains({4.999, 1}));
+  EXPECT_TRUE(r->contains({5, 1}));
+  EXPECT_TRUE(r->contains({14, 1}));
+  EXPECT_FALSE(r->contains({14.001, 1}));
 }
 
 }  // namespace

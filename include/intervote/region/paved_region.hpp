@@ -34,6 +34,8 @@ class PavedRegion final : public Region {
   std::string_view kind() const override { return "paved"; }
   bool empty() const override { return cells_.empty(); }
   Box hull() const override;
+  // The hull of the proved cells and of the witness points that decided pieces.
+  std::optional<Box> inner_hull() const override;
   bool contains(const Point& x) const override;
   // Proved cells plus boundary cells: an outer measure, within the tolerance of the true one.
   double measure() const override;
@@ -54,12 +56,20 @@ class PavedRegion final : public Region {
               std::vector<Cell> cells, const PavingOptions& options, bool undecided,
               std::optional<Point> witness);
   void pave(std::vector<Box> start);
+  // One cell under the base and every constraint: the boxes proved in the set and those left
+  // undecided (constraints with a separator contract the cell from both sides, the others
+  // classify it whole).
+  void separate(const Box& b, BoxList& proved, BoxList& undecided) const;
   void split_into_pieces();
   Verdict judge(const Box& b) const;
   // x in the base and admitted by every constraint: contains() for a point known to lie in one
   // of this region's cells.
   bool in_set(const Point& x) const;
   void settle(Box b);
+  // From p in `cell` (not in the set) toward the cell's centre: the centre when the set holds it
+  // and `search` is off, else the point of that segment nearest to p the set was found to hold;
+  // nullopt when the centre is not in the set.
+  std::optional<Point> toward_centre(const Box& cell, const Point& p, bool search) const;
 
   RegionPtr base_;
   std::vector<RestrictionPtr> constraints_;

@@ -43,8 +43,16 @@ class Region : public std::enable_shared_from_this<Region> {
   // "box", "paved", "polygon": what represents the set (printed in decisions).
   virtual std::string_view kind() const = 0;
   virtual bool empty() const = 0;
-  // Tight interval hull (on a circle the shortest arc covering the set).
+  // Tight interval hull (on a circle the shortest arc covering the set); for a paving an outer
+  // hull (it holds every point of the set), what the vote ranks.
   virtual Box hull() const = 0;
+  // The hull of what is proved to be in the set (a paving's proved cells and witness points):
+  // the true hull lies between it and hull(). hull() itself for exact kinds; nullopt when
+  // nothing is proved.
+  virtual std::optional<Box> inner_hull() const {
+    if (empty()) return std::nullopt;
+    return hull();
+  }
   virtual bool contains(const Point& x) const = 0;
   // n-dimensional volume (0 for a set of lower dimension).
   virtual double measure() const = 0;

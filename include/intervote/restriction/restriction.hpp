@@ -27,13 +27,14 @@ struct BoxForm {
 
 class Distances;
 class Inequality;
+class Separator;
 class Restriction;
 using RestrictionPtr = std::shared_ptr<const Restriction>;
 
 // A behaviour's restriction: a feasible set F (or a forbidden set R, F its complement).
 // Applying it to a region gives cl(region ∩ F). New kinds (polygons, nonlinear predicates)
 // implement this interface; the pipeline never asks which kind it holds, only which optional
-// capabilities it declares (as_box, distances).
+// capabilities it declares (as_box, distances, as_inequality, separator).
 class Restriction : public std::enable_shared_from_this<Restriction> {
  public:
   virtual ~Restriction() = default;
@@ -60,6 +61,10 @@ class Restriction : public std::enable_shared_from_this<Restriction> {
   // The restriction as {x : g(x) <= 0} with g computable at points (inequality.hpp), for
   // searches that minimise g to find an admitted point.
   virtual const Inequality* as_inequality() const { return nullptr; }
+  // Contractors for the set and for what it does not admit (separator.hpp): a paving under this
+  // restriction cuts off what they prove and bisects only the rest. Without one, a paving
+  // classifies whole cells.
+  virtual const Separator* separator() const { return nullptr; }
 };
 
 }  // namespace intervote

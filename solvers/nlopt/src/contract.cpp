@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "expression_tree.hpp"
 #include "projections.hpp"
@@ -157,6 +158,38 @@ class Contractor {
     for (std::size_t k = 0; k < box.size(); ++k)
       box[k] = join(box[k], first[k]);
     return true;
+  }
+
+  // Appends to `out` boxes of `box` whose union holds every point where node i holds (or, with
+  // `negated`, its negation): a disjunction keeps its branches apart, a conjunction contracts
+  // each part of its first side by the second. Past `cap` parts, their hull.
+  void parts(std::uint32_t i, bool negated, const Ranges& box, std::vector<Ranges>& out,
+             std::size_t cap) {
+    const Node& n = t_.nodes[i];
+    if (n.op == TreeOp::logical_not) return parts(n.left, !negated, box, out, cap);
+    if (!is_logic(n.op)) {
+      Ranges r = box;
+      if (node(i, negated, std::span<I>(r.data(), r.size()))) out.push_back(std::move(r));
+      return;
+    }
+    const bool conjunction = (n.op == TreeOp::logical_and) != negated;
+    const std::size_t from = out.size();
+    if (!conjunction) {
+      parts(n.left, negated, box, out, cap);
+      parts(n.right, negated, box, out, cap);
+    } else {
+      std::vector<Ranges> first;
+      parts(n.left, negated, box, first, cap);
+      for (const Ranges& f : first)
+        parts(n.right, negated, f, out, cap);
+    }
+    if (out.size() - from <= cap) return;
+    Ranges h(box.size(), I::empty());
+    for (std::size_t k = from; k < out.size(); ++k)
+      for (std::size_t j = 0; j < h.size(); ++j)
+        h[j] = join(h[j], out[k][j]);
+    out.resize(from);
+    out.push_back(std::move(h));
   }
 
   bool comparison(std::uint32_t c, bool negated, std::span<I> box) {
@@ -340,6 +373,28 @@ bool contract_parts(const Tree& t, const Box& box, Side side, BoxList& out) {
     any = true;
   }
   return any;
+}
+
+bool contract_union(const Tree& t, const Box& box, Side side, BoxList& out, std::size_t cap) {
+  if (box.size() != t.domain.size()) return false;
+  const SeamSplit s(t, box);
+  Contractor c(t);
+  std::vector<Ranges> parts;
+  const std::size_t before = out.size();
+  for (std::size_t mask = 0; mask < s.parts(); ++mask) {
+    parts.clear();
+    const Ranges r = s.part(mask);
+    if (std::any_of(r.begin(), r.end(), [](const I& x) { return is_empty(x); })) continue;
+    c.parts(static_cast<std::uint32_t>(t.nodes.size() - 1), side == Side::complement, r, parts,
+            cap);
+    for (const Ranges& p : parts) {
+      Box b = box;
+      for (std::size_t i = 0; i < box.size(); ++i)
+        if (SeamSplit::reads(t, i)) b[i] = as_interval(t.domain[i], p[i]);
+      out.push_back(std::move(b));
+    }
+  }
+  return out.size() > before;
 }
 
 Separation separate(const Tree& t, const Box& box) {

@@ -179,6 +179,14 @@ bool contract(const Tree& t, Box& box, Side side = Side::set);
 // so that parts on both sides of the seam can stay separate pieces. False when none is left.
 bool contract_parts(const Tree& t, const Box& box, Side side, BoxList& out);
 
+// The same keeping a disjunction's branches apart: boxes whose union holds every point of `box`
+// where the predicate (or its negation) holds, appended to `out`. `a || b` gives the contraction
+// by a and the one by b, `a && b` contracts each box of a by b; past `cap` boxes from one
+// disjunction, their hull. A predicate whose atoms bound single components gives exactly the box
+// algebra's parts: forbidding `c0 >= 7.08 && c0 <= 7.26` keeps [.., 7.08] and [7.26, ..] apart,
+// whatever the gap's width. False when none is left.
+bool contract_union(const Tree& t, const Box& box, Side side, BoxList& out, std::size_t cap = 8);
+
 // A separator: the set's contraction (outer) and the complement's (inner) of one box. What the
 // set's contraction removed is proved outside the set; what the complement's removed holds no
 // point of the complement (inside the set where the predicate is defined: check with enclose()

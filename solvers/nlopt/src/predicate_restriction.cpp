@@ -10,6 +10,7 @@
 #include "intervote/geometry/interval.hpp"
 
 #include "box_parts.hpp"
+#include "expression_tree.hpp"
 
 namespace intervote::nlopt {
 
@@ -74,7 +75,11 @@ PredicateRestriction::PredicateRestriction(Passkey, std::shared_ptr<const Domain
       box_(std::move(box)),
       mode_(mode),
       description_(std::move(description)),
-      reads_(std::move(reads)) {}
+      reads_(std::move(reads)) {
+  if (expression_)
+    tree_ = std::make_shared<const detail::Tree>(
+        detail::parse(*domain_, expression_->text(), description_));
+}
 
 RegionPtr PredicateRestriction::apply(const RegionPtr& region) const {
   return region->constrain(shared_from_this());
@@ -135,6 +140,28 @@ Enclosure PredicateRestriction::g(const Box& b) const {
 
 bool PredicateRestriction::admits(const Point& x) const {
   return g(std::span<const double>(x.data(), x.size())) <= 0;  // NaN: not admitted
+}
+
+void PredicateRestriction::separate(const Box& b, BoxList& outer, BoxList& inner) const {
+  outer.clear();
+  inner.clear();
+  if (!tree_ || b.size() != domain_->size()) {
+    outer.push_back(b);
+    inner.push_back(b);
+    return;
+  }
+  // keep: admitted where the predicate holds; forbid: where its negation does.
+  using detail::Side;
+  const Side admitted = mode_ == Mode::keep ? Side::set : Side::complement;
+  const Side refused = mode_ == Mode::keep ? Side::complement : Side::set;
+  if (!detail::contract_union(*tree_, b, admitted, outer)) return;  // proved outside
+  // The contractors drop undefined points from both sides: where the predicate may be
+  // undefined, nothing is proved admitted.
+  if (g(b).maybe_undefined()) {
+    inner.push_back(b);
+    return;
+  }
+  detail::contract_union(*tree_, b, refused, inner);
 }
 
 Verdict PredicateRestriction::classify(const Box& b) const {

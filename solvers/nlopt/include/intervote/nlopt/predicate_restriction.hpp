@@ -15,8 +15,13 @@
 #include "intervote/nlopt/expression.hpp"
 #include "intervote/restriction/inequality.hpp"
 #include "intervote/restriction/restriction.hpp"
+#include "intervote/restriction/separator.hpp"
 
 namespace intervote::nlopt {
+
+namespace detail {
+struct Tree;
+}
 
 // A nonlinear restriction: keep the set where a predicate holds, or forbid it. The predicate is
 // a function g of the action with the set {x : g(x) <= 0}; it comes from an Expression
@@ -50,9 +55,18 @@ namespace intervote::nlopt {
 // `reads` names the components g depends on (default: all), used to split arcs and by
 // polygonise.
 //
+// Separation. A restriction from a predicate string is also a separator (separator.hpp): over a
+// box, forward-backward contractors over the predicate's expression tree (HC4Revise, IBEX's
+// CtcFwdBwd) give what may hold the set and what may hold its complement, a disjunction's
+// branches kept apart. A paving then cuts off what they prove with the box algebra and bisects
+// only the rest: a predicate whose atoms bound single components is paved exactly as the box
+// path cuts, and a boundary cell shrinks onto the boundary instead of being split blindly. A
+// point where the predicate may be undefined (sqrt of a negative, a pole of tan) is never proved
+// admitted. A callable has no tree: its pavings classify whole cells.
+//
 // Thread safety: every member is const and re-entrant; one restriction may be used from any
 // number of threads.
-class PredicateRestriction final : public Restriction, public Inequality {
+class PredicateRestriction final : public Restriction, public Inequality, public Separator {
   // Only the factories construct (apply() needs the restriction owned by a shared_ptr).
   class Passkey {
     Passkey() = default;
@@ -113,6 +127,9 @@ class PredicateRestriction final : public Restriction, public Inequality {
   PavingOptions paving() const override;
 
   const Inequality* as_inequality() const override { return this; }
+  // The predicate's separator; none for a callable.
+  const Separator* separator() const override { return tree_ ? this : nullptr; }
+  void separate(const Box& b, BoxList& outer, BoxList& inner) const override;
   // g with the mode folded in (the predicate's g to keep, -g to forbid): x is admitted exactly
   // when g(x) <= 0. NaN where undefined. x holds one value per component.
   double g(std::span<const double> x) const override;
@@ -129,6 +146,7 @@ class PredicateRestriction final : public Restriction, public Inequality {
   Mode mode_;
   std::string description_;
   std::vector<std::size_t> reads_;
+  std::shared_ptr<const detail::Tree> tree_;  // a predicate string's, for its contractors
   mutable std::atomic<std::size_t> failures_{0};
 };
 
