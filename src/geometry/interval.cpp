@@ -32,8 +32,10 @@ struct Span {
 // v on the unrolled line, k periods up.
 Span unroll(const Component& c, const Interval& v, int k) {
   const double p = c.width(), shift = k * p;
-  const double hi = v.lo <= v.hi ? v.hi : v.hi + p;
-  return {{v.lo + shift, v.lo}, {hi + shift, v.hi}};
+  // One rounding per bound: the end of an arc through the seam unrolled one period down is
+  // its stored value exactly, so a point there meets it ((hi + p) - p may round off hi).
+  const double hi = v.lo <= v.hi ? v.hi + shift : v.hi + (shift + p);
+  return {{v.lo + shift, v.lo}, {hi, v.hi}};
 }
 
 // The stored arc from lo to hi: a point, the whole circle, or an arc with hi written as max

@@ -210,17 +210,19 @@ bool meets_any(const Domain& d, const BoxList& boxes, const Box& x) {
 
 }  // namespace
 
-void PavedRegion::separate(const Box& b, BoxList& proved, BoxList& undecided) const {
+void PavedRegion::separate(const Box& b, std::size_t from, BoxList& proved,
+                           BoxList& undecided) const {
   const Domain& d = domain();
   proved.clear();
   undecided.clear();
-  const Verdict base = base_->classify(b);
+  const Verdict base = from > 0 ? Verdict::inside : base_->classify(b);
   if (base == Verdict::outside) return;
   std::vector<Separating> parts{{b, {}, {}}};
   if (base == Verdict::boundary) parts.front().inner.push_back(b);
   std::vector<Separating> next;
   BoxList outer, inner, clipped;
-  for (const RestrictionPtr& r : constraints_) {
+  for (std::size_t k = from; k < constraints_.size(); ++k) {
+    const RestrictionPtr& r = constraints_[k];
     next.clear();
     const Separator* sep = r->separator();
     for (Separating& p : parts) {
@@ -314,18 +316,32 @@ void PavedRegion::separate(const Box& b, BoxList& proved, BoxList& undecided) co
   undecided.erase(std::remove_if(undecided.begin(), undecided.end(), covered), undecided.end());
 }
 
-void PavedRegion::pave(std::vector<Box> start) {
-  // Breadth first, so that the cell budget refines the whole region evenly.
+void PavedRegion::pave(std::vector<Box> start, std::vector<bool> proved_start) {
+  // Breadth first, so that the cell budget refines the whole region evenly. A box proved under
+  // the base and the constraints but the last (a proved cell of the paving this one refines),
+  // and every part of it, is separated by the last constraint alone.
   const Domain& d = domain();
-  std::deque<Box> todo(start.begin(), start.end());
+  const std::size_t known = constraints_.empty() ? 0 : constraints_.size() - 1;
+  std::deque<std::pair<Box, std::size_t>> todo;
+  for (std::size_t k = 0; k < start.size(); ++k)
+    todo.emplace_back(std::move(start[k]), k < proved_start.size() && proved_start[k] ? known : 0);
   BoxList proved, undecided;
+  // Undecided parts of less dimension than the cell they came from (a bound's face between a
+  // proved part and a part proved outside): never bisected, kept below unless proved cells
+  // cover them.
+  std::vector<Box> faces;
   while (!todo.empty()) {
-    const Box b = std::move(todo.front());
+    const Box b = std::move(todo.front().first);
+    const std::size_t from = todo.front().second;
     todo.pop_front();
-    separate(b, proved, undecided);
+    separate(b, from, proved, undecided);
     for (Box& x : proved)
       cells_.push_back({std::move(x), true});
     for (Box& u : undecided) {
+      if (dimension(u) < dimension(b)) {
+        faces.push_back(std::move(u));
+        continue;
+      }
       // The widest side relative to its component.
       std::size_t widest = 0;
       double most = -1;
@@ -341,16 +357,27 @@ void PavedRegion::pave(std::vector<Box> start) {
         continue;
       }
       if (shrank(d, u, b)) {  // contracted: separate it again before splitting it
-        todo.push_back(std::move(u));
+        todo.emplace_back(std::move(u), from);
         continue;
       }
       const auto [left, right] = halves(d[widest], u[widest]);
       Box other = u;
       u[widest] = left;
       other[widest] = right;
-      todo.push_back(std::move(u));
-      todo.push_back(std::move(other));
+      todo.emplace_back(std::move(u), from);
+      todo.emplace_back(std::move(other), from);
     }
+  }
+  BoxList uncovered, remainder;
+  const std::size_t cells = cells_.size();
+  for (Box& f : faces) {
+    uncovered = BoxList{f};
+    for (std::size_t k = 0; k < cells && !uncovered.empty(); ++k) {
+      const Cell& c = cells_[k];
+      if (!c.proved || !meets_any(d, uncovered, c.box)) continue;
+      if (forbid_boxes(d, as_span(uncovered), c.box, remainder)) std::swap(uncovered, remainder);
+    }
+    if (!uncovered.empty()) settle(std::move(f));
   }
 }
 
@@ -522,10 +549,13 @@ RegionPtr PavedRegion::constrain(const RestrictionPtr& r) const {
   auto out = std::shared_ptr<PavedRegion>(new PavedRegion(
       Slice{}, base_, std::move(all), {}, merged(options_, {r}), false, std::nullopt));
   std::vector<Box> start;
+  std::vector<bool> proved;
   start.reserve(cells_.size());
-  for (const Cell& c : cells_)
+  for (const Cell& c : cells_) {
     start.push_back(c.box);
-  out->pave(std::move(start));
+    proved.push_back(c.proved);
+  }
+  out->pave(std::move(start), std::move(proved));
   out->split_into_pieces();
   return out;
 }

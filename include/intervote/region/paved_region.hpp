@@ -55,11 +55,14 @@ class PavedRegion final : public Region {
   PavedRegion(Slice, RegionPtr base, std::vector<RestrictionPtr> constraints,
               std::vector<Cell> cells, const PavingOptions& options, bool undecided,
               std::optional<Point> witness);
-  void pave(std::vector<Box> start);
-  // One cell under the base and every constraint: the boxes proved in the set and those left
-  // undecided (constraints with a separator contract the cell from both sides, the others
-  // classify it whole).
-  void separate(const Box& b, BoxList& proved, BoxList& undecided) const;
+  // Paves the start boxes; those marked proved are proved under the base and every constraint
+  // but the last.
+  void pave(std::vector<Box> start, std::vector<bool> proved_start = {});
+  // One cell under the base and the constraints from `from` on (from > 0: the cell is proved
+  // under the base and the ones before): the boxes proved in the set and those left undecided
+  // (constraints with a separator contract the cell from both sides, the others classify it
+  // whole).
+  void separate(const Box& b, std::size_t from, BoxList& proved, BoxList& undecided) const;
   void split_into_pieces();
   Verdict judge(const Box& b) const;
   // x in the base and admitted by every constraint: contains() for a point known to lie in one

@@ -76,9 +76,12 @@ PredicateRestriction::PredicateRestriction(Passkey, std::shared_ptr<const Domain
       mode_(mode),
       description_(std::move(description)),
       reads_(std::move(reads)) {
-  if (expression_)
+  if (expression_) {
     tree_ = std::make_shared<const detail::Tree>(
         detail::parse(*domain_, expression_->text(), description_));
+    // Proved once over the whole domain, it holds on every box (enclosures are monotone).
+    defined_everywhere_ = !g(whole(*domain_)).maybe_undefined();
+  }
 }
 
 RegionPtr PredicateRestriction::apply(const RegionPtr& region) const {
@@ -157,7 +160,7 @@ void PredicateRestriction::separate(const Box& b, BoxList& outer, BoxList& inner
   if (!detail::contract_union(*tree_, b, admitted, outer)) return;  // proved outside
   // The contractors drop undefined points from both sides: where the predicate may be
   // undefined, nothing is proved admitted.
-  if (g(b).maybe_undefined()) {
+  if (!defined_everywhere_ && g(b).maybe_undefined()) {
     inner.push_back(b);
     return;
   }

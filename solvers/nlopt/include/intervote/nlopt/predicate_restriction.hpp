@@ -147,6 +147,7 @@ class PredicateRestriction final : public Restriction, public Inequality, public
   std::string description_;
   std::vector<std::size_t> reads_;
   std::shared_ptr<const detail::Tree> tree_;  // a predicate string's, for its contractors
+  bool defined_everywhere_ = false;           // g is defined on the whole domain (proved)
   mutable std::atomic<std::size_t> failures_{0};
 };
 
