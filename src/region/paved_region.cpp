@@ -203,6 +203,15 @@ bool shrank(const Domain& d, const Box& b, const Box& from) {
   return false;
 }
 
+// The number of components on which b is wider than 2^-32 of its component: a sliver of a
+// few ulps left between the outward-rounded bounds of both sides of a separator counts as a face.
+std::size_t thin_dimension(const Domain& d, const Box& b) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < d.size(); ++i)
+    n += width(d[i], b[i]) > std::ldexp(d[i].width(), -32) ? 1 : 0;
+  return n;
+}
+
 // Whether some box of `boxes` meets x (closed).
 bool meets_any(const Domain& d, const BoxList& boxes, const Box& x) {
   return std::any_of(boxes.begin(), boxes.end(), [&](const Box& b) { return intersects(d, b, x); });
@@ -326,10 +335,14 @@ void PavedRegion::pave(std::vector<Box> start, std::vector<bool> proved_start) {
   for (std::size_t k = 0; k < start.size(); ++k)
     todo.emplace_back(std::move(start[k]), k < proved_start.size() && proved_start[k] ? known : 0);
   BoxList proved, undecided;
-  // Undecided parts of less dimension than the cell they came from (a bound's face between a
-  // proved part and a part proved outside): never bisected, kept below unless proved cells
-  // cover them.
+  // Undecided parts of less dimension than the region, up to rounding (a bound's
+  // face between a proved part and a part proved outside, or the sliver of a few ulps where a
+  // computed bound's two outward roundings overlap): never bisected, kept below unless proved
+  // cells cover them.
   std::vector<Box> faces;
+  std::size_t full = 0;  // the dimension of the set's widest start box
+  for (const auto& [b, from] : todo)
+    full = std::max(full, thin_dimension(d, b));
   while (!todo.empty()) {
     const Box b = std::move(todo.front().first);
     const std::size_t from = todo.front().second;
@@ -338,7 +351,7 @@ void PavedRegion::pave(std::vector<Box> start, std::vector<bool> proved_start) {
     for (Box& x : proved)
       cells_.push_back({std::move(x), true});
     for (Box& u : undecided) {
-      if (dimension(u) < dimension(b)) {
+      if (thin_dimension(d, u) < full) {
         faces.push_back(std::move(u));
         continue;
       }

@@ -167,9 +167,9 @@ class Contractor {
              std::size_t cap) {
     const Node& n = t_.nodes[i];
     if (n.op == TreeOp::logical_not) return parts(n.left, !negated, box, out, cap);
+    if (is_comparison(n.op)) return comparison_parts(i, negated, box, out, cap);
     if (!is_logic(n.op)) {
-      Ranges r = box;
-      if (node(i, negated, std::span<I>(r.data(), r.size()))) out.push_back(std::move(r));
+      out.push_back(box);  // a number: nothing to contract
       return;
     }
     const bool conjunction = (n.op == TreeOp::logical_and) != negated;
@@ -190,6 +190,90 @@ class Contractor {
         h[j] = join(h[j], out[k][j]);
     out.resize(from);
     out.push_back(std::move(h));
+  }
+
+  // A comparison's contraction keeping apart the ranges a projection would join: where abs, min
+  // or max has a preimage of two ranges (|x - 100| >= 25: x <= 75 or x >= 125; min(a, b) <= z:
+  // a <= z or b <= z), the backward pass goes on with each, so `min(abs(h - b), 360 - abs(h -
+  // b)) <= w` gives the sector's arcs themselves rather than their hull. At most `cap` boxes.
+  void comparison_parts(std::uint32_t c, bool negated, const Ranges& box, std::vector<Ranges>& out,
+                        std::size_t cap) {
+    const Node& cmp = t_.nodes[c];
+    for (std::uint32_t i = cmp.first; i < c; ++i) {
+      const Node& n = t_.nodes[i];
+      v_[i] = n.op == TreeOp::variable
+                  ? box[n.var]
+                  : of(forward(n, enclosure_of(v_[n.left]), enclosure_of(v_[n.right])));
+      if (is_empty(v_[i])) return;  // undefined on the whole box
+    }
+    bool less = cmp.op == TreeOp::less || cmp.op == TreeOp::less_equal;
+    if (negated) less = !less;
+    if (!project_comparison(less, v_[cmp.left], v_[cmp.right])) return;
+    const std::size_t limit = out.size() + cap;
+    backward(cmp, c, v_, box, out, limit);
+  }
+
+  // The backward pass from node i - 1 down to the comparison's first node.
+  void backward(const Node& cmp, std::uint32_t i, Values v, Ranges box, std::vector<Ranges>& out,
+                std::size_t limit) {
+    while (i-- > cmp.first) {
+      const Node& n = t_.nodes[i];
+      if (n.op == TreeOp::variable) {
+        if (!narrow(box[n.var], v[i])) return;
+        continue;
+      }
+      I first = I::empty(), second = I::empty();
+      std::uint32_t on = n.left, other = n.right;
+      if (out.size() + 2 <= limit && branches(n, v, first, second, on, other)) {
+        // Two ranges for argument `on` (abs), or one argument or the other in range (min, max):
+        // each goes on alone.
+        Values w = v;
+        if (narrow(w[on], first) && (n.op == TreeOp::abs || narrow(w[other], second)))
+          backward(cmp, i, std::move(w), box, out, limit - 1);
+        if (n.op == TreeOp::abs) {
+          if (!narrow(v[on], second)) return;
+        } else if (!narrow(v[other], first) || !narrow(v[on], second)) {
+          return;
+        }
+        continue;
+      }
+      if (!project(t_, i, v)) return;
+    }
+    out.push_back(std::move(box));
+  }
+
+  // Whether node n's preimage is two ranges worth following apart: abs(x) in z with z > 0 on
+  // both sides of 0 (first: x in z, second: x in -z), min(a, b) <= z where either may be the
+  // smaller (first: a in z, second: b >= z.lo; then b in z, a >= z.lo), max alike.
+  bool branches(const Node& n, const Values& v, I& first, I& second, std::uint32_t& on,
+                std::uint32_t& other) const {
+    const I& z = v[&n - t_.nodes.data()];
+    if (n.op == TreeOp::abs) {
+      if (t_.nodes[n.left].op == TreeOp::angdiff) return false;  // projected by project()
+      const I& x = v[n.left];
+      const I zz = meet(z, I(0, kInf));
+      if (is_empty(zz) || !(zz.lower() > 0)) return false;
+      first = meet(x, zz);
+      second = meet(x, -zz);
+      return !is_empty(first) && !is_empty(second);
+    }
+    if (n.op != TreeOp::min && n.op != TreeOp::max) return false;
+    const I& a = v[n.left];
+    const I& b = v[n.right];
+    const bool is_min = n.op == TreeOp::min;
+    // min: both could be below z's upper end and both are above it somewhere (else the
+    // ordinary projection is exact); max mirrored.
+    const bool both = is_min ? (a.lower() <= z.upper() && b.lower() <= z.upper() &&
+                                a.upper() > z.upper() && b.upper() > z.upper())
+                             : (a.upper() >= z.lower() && b.upper() >= z.lower() &&
+                                a.lower() < z.lower() && b.lower() < z.lower());
+    if (!both) return false;
+    // first: the left argument in z, the right beyond z's near end; second: the other way.
+    first = z;
+    second = is_min ? I(z.lower(), kInf) : I(-kInf, z.upper());
+    on = n.left;
+    other = n.right;
+    return true;
   }
 
   bool comparison(std::uint32_t c, bool negated, std::span<I> box) {
