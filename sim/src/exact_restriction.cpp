@@ -94,7 +94,7 @@ bool exact_restriction_available() {
 RestrictionPtr avoid_exact_restriction(const std::shared_ptr<const Domain>&, Vec2, Cell) {
   throw InputError("restriction",
                    "the exact AvoidObstacle restriction needs intervote::nlopt; this build has "
-                   "none (configure with NLopt and muparser)");
+                   "none (configure with NLopt)");
 }
 
 #endif

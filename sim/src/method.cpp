@@ -95,7 +95,7 @@ void require_available(const Method& m) {
   if (!available(m))
     throw InputError("method", "'" + m.name +
                                    "' uses the exact restriction, which needs intervote::nlopt; "
-                                   "this build has none (configure with NLopt and muparser)");
+                                   "this build has none (configure with NLopt)");
 }
 
 namespace {

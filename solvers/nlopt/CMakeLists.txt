@@ -1,9 +1,9 @@
-# intervote::nlopt — nonlinear restrictions (muparser expressions, interval classification, NLopt).
+# intervote::nlopt — nonlinear restrictions (predicate strings parsed by intervote, interval
+# classification, contractors, NLopt).
 
 # Debian ships NLopt's package twice (lib/cmake/nlopt: NLopt::nlopt, lib/cmake/nlopt_cxx:
 # NLopt::nlopt_cxx); nlopt.hpp is a header-only C++ layer over the C library, so either works.
 find_package(NLopt 2.7 CONFIG REQUIRED)
-find_package(muparser 2.3 CONFIG REQUIRED)
 if(TARGET NLopt::nlopt)
   set(INTERVOTE_NLOPT_TARGET NLopt::nlopt)
 elseif(TARGET NLopt::nlopt_cxx)
@@ -13,11 +13,9 @@ else()
 endif()
 
 add_library(intervote_nlopt
-  src/compile.cpp
   src/consensus.cpp
   src/contract.cpp
   src/enclosure.cpp
-  src/evaluate.cpp
   src/expression.cpp
   src/expression_tree.cpp
   src/hull.cpp
@@ -38,7 +36,7 @@ target_include_directories(intervote_nlopt PUBLIC
 target_compile_features(intervote_nlopt PUBLIC cxx_std_20)
 target_link_libraries(intervote_nlopt
   PUBLIC intervote::core intervote::io
-  PRIVATE muparser::muparser ${INTERVOTE_NLOPT_TARGET} Boost::headers
+  PRIVATE ${INTERVOTE_NLOPT_TARGET} Boost::headers
           $<BUILD_INTERFACE:intervote_warnings>)
 
 install(TARGETS intervote_nlopt EXPORT intervoteTargets

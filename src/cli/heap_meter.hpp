@@ -9,7 +9,7 @@ namespace intervote::cli {
 // are malloc_usable_size's (what the allocator hands out, a deterministic function of the
 // request), so the figure is exact, and the same on every run when the allocations are (CGAL's
 // are not quite: docs/benchmarks.md); allocations that bypass operator new (C libraries'
-// malloc: NLopt, muparser's parser) are not seen.
+// malloc: NLopt) are not seen.
 void enable_heap_meter();
 // The high-water mark restarts at the live bytes.
 void mark_heap();

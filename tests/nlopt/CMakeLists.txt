@@ -1,4 +1,5 @@
-# Tests of intervote::nlopt. The expression test also links muparser itself, as the reference.
+# Tests of intervote::nlopt. The expression tests also link muparser itself, the reference our
+# parser is compared with (intervote::nlopt does not use it).
 find_package(muparser 2.3 CONFIG REQUIRED)
 
 function(intervote_nlopt_test name)
@@ -11,6 +12,7 @@ target_link_libraries(test_nlopt_expression PRIVATE muparser::muparser)
 intervote_nlopt_test(test_nlopt_enclosure enclosure_test.cpp)
 # The expression tree and its contractors (solvers/nlopt/src, not yet behind a public header).
 intervote_nlopt_test(test_nlopt_expression_tree expression_tree_test.cpp)
+target_link_libraries(test_nlopt_expression_tree PRIVATE muparser::muparser)
 intervote_nlopt_test(test_nlopt_contractor contractor_test.cpp contractor_property_test.cpp)
 foreach(t test_nlopt_expression_tree test_nlopt_contractor)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/solvers/nlopt/src)

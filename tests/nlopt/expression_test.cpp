@@ -1,5 +1,5 @@
-// Expression: the copied instruction list evaluates as muparser itself does; errors name the
-// field and the culprit.
+// Expression: our own parser and tree evaluate as muparser itself does (the reference, linked by
+// this test only); errors name the field, the culprit and its column.
 
 #include <cmath>
 #include <numbers>
@@ -7,11 +7,11 @@
 #include <thread>
 
 #include <gtest/gtest.h>
-#include <muParser.h>
 
 #include "intervote/error.hpp"
 #include "intervote/nlopt/expression.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
+#include "muparser_reference.hpp"
 #include "nlopt_support.hpp"
 
 namespace {
@@ -19,28 +19,6 @@ namespace {
 using intervote::InputError;
 using intervote::Point;
 using intervote::nlopt::Expression;
-
-// muparser's own evaluation of the same text, with accurate constants (its _pi is
-// 3.141592653589 when built with GCC).
-class Reference {
- public:
-  Reference(const intervote::Domain& d, const std::string& text) : slots_(d.size()) {
-    p_.DefineConst("_pi", std::numbers::pi);
-    p_.DefineConst("_e", std::numbers::e);
-    for (std::size_t i = 0; i < d.size(); ++i)
-      p_.DefineVar(d[i].name, &slots_[i]);
-    p_.SetExpr(text);
-  }
-  double eval(const Point& x) {
-    for (std::size_t i = 0; i < x.size(); ++i)
-      slots_[i] = x[i];
-    return p_.Eval();
-  }
-
- private:
-  std::vector<double> slots_;
-  mu::Parser p_;
-};
 
 // Functions whose muparser definitions are the libm ones (asinh, acosh, atanh and log2 are
 // formulas in muparser; see the next test).
@@ -68,7 +46,7 @@ TEST(Expression, PointValuesAgreeWithMuparserEval) {
   long compared = 0;
   for (const char* text : kExpressions) {
     const Expression e(*d, text);
-    Reference ref(*d, text);
+    nltest::MuparserReference ref(*d, text);
     for (int k = 0; k < 3000; ++k) {
       const Point x{rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-4, 4)};
       const double ours = e.value(x), theirs = ref.eval(x);
@@ -85,7 +63,7 @@ TEST(Expression, FormulaFunctionsAgreeWithMuparserToRounding) {
   const auto d = nltest::xyz();
   const std::string text = "log2(abs(x)+1) + asinh(y) + acosh(abs(z)+1) + atanh(x/5)";
   const Expression e(*d, text);
-  Reference ref(*d, text);
+  nltest::MuparserReference ref(*d, text);
   intervote::Rng rng(2);
   for (int k = 0; k < 2000; ++k) {
     const Point x{rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-4, 4)};
@@ -109,7 +87,7 @@ TEST(Expression, PredicateFormMatchesTruthValue) {
   }
 }
 
-// Compiling takes muparser's lock; compiled expressions are shared freely.
+// Parsing shares no state; parsed expressions are shared freely.
 TEST(Expression, CompilesFromSeveralThreads) {
   const auto d = nltest::xyz();
   std::vector<std::thread> threads;
@@ -162,31 +140,41 @@ std::string error_of(const std::string& text, const std::string& field = "f") {
   return "no error";
 }
 
-TEST(Expression, SyntaxErrorsNameTheFieldAndPosition) {
-  EXPECT_NE(error_of("speed <").find("f: syntax error"), std::string::npos);
-  EXPECT_NE(error_of("speed <").find("position"), std::string::npos);
-  EXPECT_NE(error_of("").find("syntax error"), std::string::npos);
-  EXPECT_NE(error_of("(speed < 1").find("syntax error"), std::string::npos);
-  EXPECT_EQ(error_of("foo(speed) < 1"), "f: unknown function 'foo' at position 0");
-  EXPECT_NE(error_of("sin() < 1").find("Too few parameters"), std::string::npos);
+// Every message ends with the column (1-based) of the culprit.
+TEST(Expression, SyntaxErrorsNameTheFieldAndColumn) {
+  EXPECT_EQ(error_of("speed <"), "f: unexpected end of the expression at column 8");
+  EXPECT_EQ(error_of(""), "f: empty expression at column 1");
+  EXPECT_EQ(error_of("(speed < 1"), "f: ')' expected at column 11");
+  EXPECT_EQ(error_of("speed < 1 + sin(heading"), "f: ')' or ',' expected at column 24");
+  EXPECT_EQ(error_of("foo(speed) < 1"), "f: unknown function 'foo' at column 1");
+  EXPECT_EQ(error_of("speed < 2 * bar(1)"), "f: unknown function 'bar' at column 13");
+  EXPECT_EQ(error_of("sin() < 1"), "f: too few arguments to sin at column 1");
 }
 
 TEST(Expression, UnknownVariablesAreNamed) {
-  const std::string m = error_of("sped * tan(heading) < 10", "behaviors[0].restrict[1].keep.where");
-  EXPECT_EQ(m,
-            "behaviors[0].restrict[1].keep.where: unknown variable 'sped' (the components are "
-            "speed, heading)");
+  const std::string field = "behaviors[0].restrict[1].keep.where";
+  EXPECT_EQ(error_of("sped * tan(heading) < 10", field),
+            field + ": unknown variable 'sped' (the components are speed, heading) at column 1");
+  EXPECT_EQ(error_of("speed * tan(sped) < 10", field),
+            field + ": unknown variable 'sped' (the components are speed, heading) at column 13");
 }
 
 TEST(Expression, UnsupportedConstructsAreRefused) {
-  EXPECT_NE(error_of("speed > 0 ? 1 : 2").find("?:"), std::string::npos);
-  EXPECT_NE(error_of("speed == 1").find("=="), std::string::npos);
-  EXPECT_NE(error_of("speed != 1").find("!="), std::string::npos);
-  EXPECT_NE(error_of("speed < 1, heading < 2").find("comma"), std::string::npos);
-  EXPECT_NE(error_of("(speed < 1) + 2 > 0").find("&& and ||"), std::string::npos);
+  EXPECT_EQ(
+      error_of("speed > 0 ? 1 : 2"),
+      "f: the ?: operator is not supported (combine comparisons with && and ||) at column 11");
+  EXPECT_EQ(error_of("speed == 1"),
+            "f: == is not supported: a restriction needs a g(x) <= 0 form (write abs(a - b) <= "
+            "tolerance) at column 7");
+  EXPECT_NE(error_of("speed != 1").find("!= is not supported"), std::string::npos);
+  EXPECT_EQ(error_of("speed < 1, heading < 2"),
+            "f: one expression expected, not a comma-separated list at column 10");
+  EXPECT_EQ(error_of("(speed < 1) + 2 > 0"),
+            "f: comparisons can only be combined with && and || (a truth value is not a number) "
+            "at column 8");
   EXPECT_NE(error_of("speed < heading < 3").find("a < b && b < c"), std::string::npos);
   EXPECT_NE(error_of("speed && heading").find("combine comparisons"), std::string::npos);
-  EXPECT_NE(error_of("speed = 3").find("f:"), std::string::npos);
+  EXPECT_EQ(error_of("speed = 3"), "f: assignments are not supported at column 7");
 }
 
 TEST(Expression, RestrictionNeedsAPredicate) {

@@ -1,5 +1,6 @@
-// The expression tree's own parser: with muparser (through Expression) as the oracle, random
-// formulas evaluate to the same doubles; errors name the field and the column; ! and angdiff.
+// The expression tree's own parser, which Expression runs on: with muparser itself as the oracle,
+// fixed and random formulas evaluate to the same doubles (within rounding); errors name the
+// field and the column; ! and angdiff.
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include "formula_support.hpp"
 #include "intervote/error.hpp"
 #include "intervote/nlopt/expression.hpp"
+#include "muparser_reference.hpp"
 #include "nlopt_support.hpp"
 
 namespace {
@@ -50,12 +52,17 @@ const char* const kExpressions[] = {
     "1e-3 * x + .5 * y + 2.5E+1 * z < 7",
 };
 
-// The largest magnitude of an intermediate value at x: muparser's optimiser reassociates some
-// sums and products (x*a + b, constants gathered), so the two evaluations may differ by a few
-// ulps of the terms rather than of the result.
-double magnitude(const detail::Tree& t, const Point& x) {
+// What the intermediate values at x say about a comparison with muparser: the largest magnitude
+// (its optimiser reassociates some sums and products, x*a + b, constants gathered, so the two
+// evaluations may differ by a few ulps of the terms rather than of the result), and whether sign
+// meets a NaN (muparser's sign(NaN) is 0; ours stays undefined, NaN).
+struct Intermediates {
+  double magnitude = 0;
+  bool sign_of_nan = false;
+};
+Intermediates inspect(const detail::Tree& t, const Point& x) {
   std::vector<double> v(t.nodes.size());
-  double m = 0;
+  Intermediates r;
   for (std::size_t i = 0; i < t.nodes.size(); ++i) {
     const detail::Node& n = t.nodes[i];
     if (n.op == detail::TreeOp::constant)
@@ -66,40 +73,48 @@ double magnitude(const detail::Tree& t, const Point& x) {
       v[i] = v[n.left] - v[n.right];
     else if (detail::is_logic(n.op))
       v[i] = 0;
+    else if (n.op == detail::TreeOp::min || n.op == detail::TreeOp::max)  // as muparser's
+      v[i] = n.op == detail::TreeOp::min ? std::min(v[n.left], v[n.right])
+                                         : std::max(v[n.left], v[n.right]);
     else
       v[i] = detail::apply(n.op, v[n.left], v[n.right]);
-    if (std::isfinite(v[i])) m = std::max(m, std::fabs(v[i]));
+    if (std::isfinite(v[i])) r.magnitude = std::max(r.magnitude, std::fabs(v[i]));
+    if (n.op == detail::TreeOp::sign && std::isnan(v[n.left])) r.sign_of_nan = true;
   }
-  return m;
+  return r;
 }
 
-// Compares the tree with Expression at n random points; returns the number of mismatches and
-// reports the first.
+// Compares Expression (the tree) with muparser at n random points; returns the number of
+// mismatches and reports the first.
 int compare(const intervote::Domain& d, const std::string& text, intervote::Rng& rng, int n) {
   const Expression e(d, text);
-  const detail::Tree t = detail::parse(d, text, "f");
-  EXPECT_EQ(t.predicate, e.is_predicate()) << text;
+  nltest::MuparserReference mu(d, text);
   // muparser's optimiser may drop a variable whose term folds to a constant (y^(-log(1)) is
-  // y^0); the tree keeps it. Every variable muparser reads, the tree reads.
-  for (std::size_t v : e.variables())
-    EXPECT_TRUE(std::find(t.variables.begin(), t.variables.end(), v) != t.variables.end()) << text;
+  // y^0), but its token reader lists every name the text uses; so does the tree.
+  EXPECT_EQ(e.variables(), mu.variables()) << text;
   int wrong = 0;
   for (int k = 0; k < n; ++k) {
     const Point x{rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-4, 4)};
-    const double g_tree = detail::evaluate(t, x), g_mu = e.evaluate(x);
-    const double v_tree = detail::muparser_value(t, x), v_mu = e.value(x);
-    // A truth value may differ only where g is within rounding of 0.
-    const double tol = 256 * std::numeric_limits<double>::epsilon() * magnitude(t, x);
+    const double v = e.value(x), v_mu = mu.eval(x), g = e.evaluate(x);
+    const Intermediates in = inspect(e.tree(), x);
+    if (in.sign_of_nan) continue;
+    const double tol = 256 * std::numeric_limits<double>::epsilon() * in.magnitude;
     auto near = [&](double a, double b) {
       return close(a, b) || (std::isfinite(a) && std::isfinite(b) && std::fabs(a - b) <= tol);
     };
     // A truth value may differ only where g is within rounding of 0.
-    const bool values = near(v_tree, v_mu) || (t.predicate && std::fabs(g_tree) <= tol);
-    if (near(g_tree, g_mu) && values) continue;
+    bool ok = near(v, v_mu) || (e.is_predicate() && std::fabs(g) <= tol);
+    if (e.is_predicate()) {
+      // g <= 0 form: negative where muparser's comparisons hold, positive where they do not.
+      if (std::isfinite(g) && std::fabs(g) > tol) ok = ok && (g < 0) == (v_mu == 1);
+    } else {
+      // A number's g is its value, but that min and max do not skip a NaN.
+      ok = ok && (close(g, v) || std::isnan(g));
+    }
+    if (ok) continue;
     if (wrong++ == 0)
-      ADD_FAILURE() << text << " at " << x[0] << ", " << x[1] << ", " << x[2] << ": tree g "
-                    << g_tree << " value " << v_tree << ", Expression g " << g_mu << " value "
-                    << v_mu;
+      ADD_FAILURE() << text << " at " << x[0] << ", " << x[1] << ", " << x[2] << ": value " << v
+                    << ", g " << g << ", muparser " << v_mu;
   }
   return wrong;
 }

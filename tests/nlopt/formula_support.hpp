@@ -73,8 +73,9 @@ class FormulaGenerator {
   std::string comparison(int depth) {
     static const char* const kCmp[] = {" < ", " <= ", " > ", " >= "};
     static const char* const kOps[] = {" + ", " - ", " * ", " / "};
-    // A variable on the left: muparser folds a comparison of constants into a number, which
-    // Expression then refuses as an operand of && and ||.
+    // A variable on the left, so that no comparison is of constants alone: muparser folds one
+    // into a number (our parser keeps it a comparison). Kept also because the tests' formula
+    // streams, and so what they cover, are fixed by their seeds.
     std::string a = numeric(depth);
     if (rng_.uniform() < 0.5)
       a = variable() + kOps[rng_.index(4)] + a;

@@ -64,7 +64,7 @@ TEST(ScenarioWhere, ErrorsNameTheField) {
   EXPECT_NE(m.find("unknown variable 'sped'"), std::string::npos);
   m = error_of(R"({"keep": {"where": "speed * (tan(heading) < 10"}})", &field);
   EXPECT_EQ(field, "behaviors[0].restrict[1].keep.where");
-  EXPECT_NE(m.find("syntax error"), std::string::npos);
+  EXPECT_NE(m.find("')' expected at column 27"), std::string::npos);
   m = error_of(R"({"forbid": {"where": 3}})", &field);
   EXPECT_EQ(field, "behaviors[0].restrict[1].forbid.where");
   m = error_of(R"({"forbid": {"where": "speed + 1"}})", &field);

@@ -1,11 +1,12 @@
 #pragma once
 
 // The predicate language as an expression tree: our own parser of the language documented in
-// intervote/nlopt/expression.hpp (no library's internal bytecode), point evaluation in double,
-// forward evaluation over boxes with outward rounding, and the forward–backward contractor
-// (HC4Revise) over it (contract.cpp). Not wired into PredicateRestriction yet (issue 14).
+// intervote/nlopt/expression.hpp (Expression holds a Tree and evaluates through the functions
+// below), point evaluation in double, forward evaluation over boxes with outward rounding, and
+// the forward–backward contractor (HC4Revise) over it (contract.cpp), which PredicateRestriction
+// does not call yet.
 //
-// Additions to the documented language:
+// The two additions to muparser's language (documented in expression.hpp too):
 //   - `!p` negates a predicate p (write !(x < 1); `!x` is an error): the closure of the
 //     complement, so !(a < b) is a >= b and !(a <= b) is a > b, alike in closure semantics;
 //   - angdiff(a, b), the signed shortest difference a - b on the circle of a, in (-P/2, P/2].
