@@ -166,6 +166,20 @@ TEST(ExpressionTree, NegationIsTheComplementsClosure) {
             detail::Truth::undefined);
 }
 
+// std::pow gives NaN^0 = 1 and 1^NaN = 1; the g <= 0 form and holds() keep such a power
+// undefined, as box evaluation does. value() reads it as muparser's Eval does.
+TEST(ExpressionTree, PowersOfUndefinedValuesAreUndefined) {
+  const auto d = nltest::xyz();
+  const detail::Tree t = detail::parse(*d, "y <= log2(-x)^0 || y <= 1^sqrt(-x)", "f");
+  const Point x{0.5, 0.5, 0};
+  EXPECT_TRUE(std::isnan(detail::evaluate(t, x)));
+  EXPECT_EQ(detail::holds(t, x), detail::Truth::undefined);
+  EXPECT_EQ(detail::muparser_value(t, x), 1.0);
+  // Over the box of that point: undefined (empty), as log2(-0.5) and sqrt(-0.5) are.
+  const Expression e(*d, "y <= log2(-x)^0 || y <= 1^sqrt(-x)");
+  EXPECT_TRUE(e.enclose(intervote::Box{{0.5, 0.5}, {0.5, 0.5}, {0, 0}}).empty());
+}
+
 TEST(ExpressionTree, AngdiffIsTheSignedShortestDifference) {
   const auto d = nltest::speed_heading();
   const detail::Tree t = detail::parse(*d, "angdiff(heading, 0)", "f");
@@ -185,6 +199,35 @@ TEST(ExpressionTree, AngdiffIsTheSignedShortestDifference) {
   EXPECT_EQ(detail::holds(p, Point{0, 5}), detail::Truth::yes);
   EXPECT_EQ(detail::holds(p, Point{0, 180}), detail::Truth::no);
   EXPECT_EQ(t.variables, (std::vector<std::size_t>{1}));
+}
+
+// Far from 0 (more than 2^40 periods), angdiff's enclosure is its whole range: a - b known
+// exactly there once made the enclosure count periods past 2^53, where a double counter stalls
+// (found by fuzz_expression).
+TEST(ExpressionTree, AngdiffFarFromZeroEnclosesItsWholeRange) {
+  const auto d = nltest::speed_heading();
+  for (const char* text :
+       {"angdiff(heading, 5e18)", "angdiff(heading, 9e45)", "angdiff(heading, speed * 1e300)"}) {
+    const Expression e(*d, text);
+    for (const intervote::Box& b :
+         {intervote::Box{{1, 1}, {0, 0}}, intervote::Box{{1, 1}, {0, 10}}}) {
+      const intervote::nlopt::Enclosure r = e.enclose(b);
+      EXPECT_EQ(r.lower(), -180.0) << text;
+      EXPECT_EQ(r.upper(), 180.0) << text;
+      EXPECT_FALSE(r.maybe_undefined()) << text;
+    }
+    EXPECT_TRUE(e.enclose(intervote::Box{{1, 1}, {0, 0}}).contains(e.evaluate(Point{1, 0})))
+        << text;
+  }
+  // An infinite argument has no angle: undefined at the point, maybe undefined over the box.
+  const Expression inf(*d, "angdiff(heading, 900 / 0)");
+  EXPECT_TRUE(std::isnan(inf.evaluate(Point{1, 10})));
+  EXPECT_TRUE(inf.enclose(intervote::Box{{1, 1}, {0, 10}}).maybe_undefined());
+  // Nearer, it stays tight (up to ulps of 3.6e14, 0.0625): 3.6e14 is 0 on the circle.
+  const Expression near(*d, "angdiff(heading, 3.6e14)");
+  const intervote::nlopt::Enclosure r = near.enclose(intervote::Box{{1, 1}, {0, 10}});
+  EXPECT_GE(r.lower(), -0.2);
+  EXPECT_LE(r.upper(), 10.2);
 }
 
 std::string error_of(const std::string& text, const std::string& field = "f") {

@@ -21,7 +21,24 @@ double angdiff_value(double a, double b, double period) {
   return r == -period / 2 ? period / 2 : r;
 }
 
-// How comparisons and logic read; numbers are the same in every reading (but min and max).
+// angdiff's enclosure (contract.cpp) steps through the periods a - b spans with a double
+// counter, which stops moving past 2^53 periods (angdiff(h, 5e18) never returned). Beyond 2^40
+// periods from 0, the whole range [-P/2, P/2] instead: sound, not tight. An infinite bound
+// (angdiff(h, 1/0)) has no angle: maybe undefined, as the point value is NaN there.
+Enclosure angdiff_enclosure(const Enclosure& a, const Enclosure& b, double period) {
+  const double far = 0x1p40 * period;
+  auto near = [far](const Enclosure& e) {
+    return std::fabs(e.lower()) <= far && std::fabs(e.upper()) <= far;
+  };
+  auto finite = [](const Enclosure& e) {
+    return std::isfinite(e.lower()) && std::isfinite(e.upper());
+  };
+  if (a.empty() || b.empty() || (near(a) && near(b))) return angdiff(a, b, period);
+  return {-period / 2, period / 2,
+          a.maybe_undefined() || b.maybe_undefined() || !finite(a) || !finite(b)};
+}
+
+// How comparisons and logic read; numbers are the same in every reading (but min, max and pow).
 struct GForm {
   static double number(double v) { return v; }
   static double compare(TreeOp op, double a, double b) {
@@ -36,6 +53,11 @@ struct GForm {
   static double apply_real(TreeOp op, double a, double b) {
     if (std::isnan(a) || std::isnan(b)) return kNaN;
     return op == TreeOp::min ? std::min(a, b) : std::max(a, b);
+  }
+  // std::pow gives 1 for NaN^0 and 1^NaN; an undefined operand leaves the power undefined, as
+  // over boxes (log2(-1)^0 has no real value).
+  static double power(double a, double b) {
+    return std::isnan(a) || std::isnan(b) ? kNaN : std::pow(a, b);
   }
 };
 
@@ -62,6 +84,7 @@ struct Muparser {
   static double minmax(TreeOp op, double a, double b) {
     return op == TreeOp::min ? std::min(a, b) : std::max(a, b);
   }
+  static double power(double a, double b) { return std::pow(a, b); }
 };
 
 // Truth as 0 (no), 1 (yes), NaN (undefined).
@@ -82,6 +105,7 @@ struct ThreeValued {
     return std::isnan(a) || std::isnan(b) ? kNaN : 0;
   }
   static double minmax(TreeOp op, double a, double b) { return GForm::apply_real(op, a, b); }
+  static double power(double a, double b) { return GForm::power(a, b); }
 };
 
 template <class R>
@@ -104,6 +128,9 @@ double run(const Tree& t, std::span<const double> x) {
         break;
       case TreeOp::angdiff:
         v[i] = R::number(angdiff_value(a, b, n.value));
+        break;
+      case TreeOp::pow:
+        v[i] = R::number(R::power(a, b));
         break;
       default:
         if (is_comparison(n.op))
@@ -177,7 +204,6 @@ double apply(TreeOp op, double a, double b) {
     case TreeOp::atan2:
       return std::atan2(a, b);
     case TreeOp::min:
-      return GForm::apply_real(op, a, b);
     case TreeOp::max:
       return GForm::apply_real(op, a, b);
     default:
@@ -261,7 +287,7 @@ Enclosure forward(const Node& n, const Enclosure& a, const Enclosure& b) {
     case TreeOp::max:
       return max(a, b);
     case TreeOp::angdiff:
-      return angdiff(a, b, n.value);
+      return angdiff_enclosure(a, b, n.value);
     case TreeOp::less:
     case TreeOp::less_equal:
       return a - b;
