@@ -112,7 +112,7 @@ double apply(TreeOp op, double a, double b);
 
 // ---- Point evaluation (x: one value per component; circular ones are wrapped onto [min, max)).
 
-// muparser's value: a predicate gives 1 or 0 (as mu::Parser::Eval, see evaluate.cpp's Muparser),
+// muparser's value: a predicate gives 1 or 0 (as mu::Parser::Eval),
 // a number its value.
 double muparser_value(const Tree& t, std::span<const double> x);
 // The number, or g of a predicate in g <= 0 form with Kleene's && and || (NaN where undefined),

@@ -77,8 +77,7 @@ PredicateRestriction::PredicateRestriction(Passkey, std::shared_ptr<const Domain
       description_(std::move(description)),
       reads_(std::move(reads)) {
   if (expression_) {
-    tree_ = std::make_shared<const detail::Tree>(
-        detail::parse(*domain_, expression_->text(), description_));
+    tree_ = &expression_->tree();
     // Proved once over the whole domain, it holds on every box (enclosures are monotone).
     defined_everywhere_ = !g(whole(*domain_)).maybe_undefined();
   }

@@ -318,6 +318,11 @@ namespace {
 bool shifts(const I& t, double period, double& k0, double& k1) {
   if (!std::isfinite(t.lower()) || !std::isfinite(t.upper())) return false;
   if (t.upper() - t.lower() > 8 * period) return false;
+  // Past 2^40 periods from 0 the shifts are no longer consecutive doubles (k + 1 == k): no
+  // contraction there (the caller keeps the ranges it has).
+  if (std::fabs(t.lower()) > std::ldexp(period, 40) ||
+      std::fabs(t.upper()) > std::ldexp(period, 40))
+    return false;
   k0 = std::floor((t.lower() - period / 2) / period) - 1;
   k1 = std::ceil((t.upper() + period / 2) / period) + 1;
   return true;

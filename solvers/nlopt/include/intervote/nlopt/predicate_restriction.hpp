@@ -146,8 +146,8 @@ class PredicateRestriction final : public Restriction, public Inequality, public
   Mode mode_;
   std::string description_;
   std::vector<std::size_t> reads_;
-  std::shared_ptr<const detail::Tree> tree_;  // a predicate string's, for its contractors
-  bool defined_everywhere_ = false;           // g is defined on the whole domain (proved)
+  const detail::Tree* tree_ = nullptr;  // the expression's, for its contractors
+  bool defined_everywhere_ = false;     // g is defined on the whole domain (proved)
   mutable std::atomic<std::size_t> failures_{0};
 };
 
