@@ -8,6 +8,7 @@
 #include "intervote/io/scenario.hpp"
 #include "intervote/nlopt/predicate_restriction.hpp"
 #include "intervote/nlopt/scenario.hpp"
+#include "intervote/pipeline/action_selector.hpp"
 
 namespace {
 
@@ -77,6 +78,51 @@ TEST(ScenarioWhere, ErrorsNameTheField) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "behaviors[0].restrict[1].keep.where");
   }
+}
+
+}  // namespace
+
+namespace {
+
+// A paving's agenda entry prints its inner hull (the hull of what is proved) when it is smaller
+// than the outer hull the vote ranks. speed^2 + ((heading - 180) /
+// 18)^2 <= 25 kept from speed [0, 20] x heading [0, 360): a disc of radius 5 in speed, 90 in
+// heading around (0, 180); its boundary cells leave the outer hull wider than the proved part.
+TEST(ScenarioWhere, APavedEntryPrintsItsInnerHull) {
+  const auto s = reader().parse(R"({
+    "domain": [{"name": "speed", "min": 0, "max": 20},
+               {"name": "heading", "min": 0, "max": 360, "circular": true}],
+    "behaviors": [
+      {"name": "Go", "propose": {"speed": [0, 20]},
+       "restrict": [{"keep": {"where": "speed^2 + ((heading - 180) / 18)^2 <= 25"}}]},
+      {"name": "Turn", "propose": {"heading": [0, 90]}}
+    ]
+  })");
+  const intervote::ActionSelector selector(s.domain, s.options);
+  const auto out = intervote::to_json(s, selector.decide(s.behaviors, s.current));
+  bool paved = false;
+  for (const auto& item : out["agenda"]) {
+    if (item["from"] != "Go") continue;  // Turn's entry is the point (0, 90): nothing to tell
+    ASSERT_EQ(item["kind"], "paved");
+    paved = true;
+    ASSERT_TRUE(item.contains("inner_hull")) << item.dump();
+    const auto& outer = item["hull"];
+    const auto& inner = item["inner_hull"];
+    // The disc's hull is speed [0, 5] x heading [90, 270]: the outer hull holds it, the inner
+    // lies within both.
+    EXPECT_LE(outer["speed"][0].get<double>(), 0.0);
+    EXPECT_GE(outer["speed"][1].get<double>(), 5.0);
+    EXPECT_LE(outer["heading"][0].get<double>(), 90.0);
+    EXPECT_GE(outer["heading"][1].get<double>(), 270.0);
+    for (const char* c : {"speed", "heading"}) {
+      EXPECT_GE(inner[c][0].get<double>(), outer[c][0].get<double>()) << c;
+      EXPECT_LE(inner[c][1].get<double>(), outer[c][1].get<double>()) << c;
+    }
+    EXPECT_LE(inner["speed"][1].get<double>(), 5.0);
+    EXPECT_GE(inner["heading"][0].get<double>(), 90.0);
+    EXPECT_LE(inner["heading"][1].get<double>(), 270.0);
+  }
+  EXPECT_TRUE(paved);
 }
 
 }  // namespace
