@@ -185,6 +185,8 @@ struct Separating {
 
 // Past this many boxes a side is replaced by its hull (sound: the hull holds them all).
 constexpr std::size_t kMaxParts = 16;
+// Past this many boxes of a cell's proved part, the cell is bisected instead.
+constexpr std::size_t kMaxFragments = 64;
 
 void clip_all(const Domain& d, const BoxList& boxes, const Box& to, BoxList& out) {
   for (const Box& b : boxes)
@@ -276,6 +278,7 @@ void PavedRegion::separate(const Box& b, std::size_t from, BoxList& proved,
   BoxList left, rest, piece;
   for (Separating& p : parts) {
     left = BoxList{p.box};
+    const std::size_t first_undecided = undecided.size();
     for (const Box& u : p.inner) {
       piece.clear();
       clip_all(d, left, u, piece);
@@ -300,6 +303,15 @@ void PavedRegion::separate(const Box& b, std::size_t from, BoxList& proved,
       }
       if (forbid_boxes(d, as_span(left), u, rest)) std::swap(left, rest);
       if (left.empty()) break;
+      if (left.size() > kMaxFragments) {
+        // Overlapping inner parts cut the rest into too many boxes: the part is left
+        // undecided whole (bisection then separates smaller boxes).
+        undecided.erase(undecided.begin() + static_cast<std::ptrdiff_t>(first_undecided),
+                        undecided.end());
+        undecided.push_back(p.box);
+        left.clear();
+        break;
+      }
     }
     for (Box& x : left)
       proved.push_back(std::move(x));
@@ -365,7 +377,8 @@ void PavedRegion::pave(std::vector<Box> start, std::vector<bool> proved_start) {
           widest = i;
         }
       }
-      if (most <= options_.tolerance || cells_.size() + todo.size() + 2 > options_.max_cells) {
+      if (most <= options_.tolerance ||
+          cells_.size() + todo.size() + faces.size() + 2 > options_.max_cells) {
         settle(std::move(u));
         continue;
       }

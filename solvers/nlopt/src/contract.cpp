@@ -198,19 +198,8 @@ class Contractor {
   // b)) <= w` gives the sector's arcs themselves rather than their hull. At most `cap` boxes.
   void comparison_parts(std::uint32_t c, bool negated, const Ranges& box, std::vector<Ranges>& out,
                         std::size_t cap) {
-    const Node& cmp = t_.nodes[c];
-    for (std::uint32_t i = cmp.first; i < c; ++i) {
-      const Node& n = t_.nodes[i];
-      v_[i] = n.op == TreeOp::variable
-                  ? box[n.var]
-                  : of(forward(n, enclosure_of(v_[n.left]), enclosure_of(v_[n.right])));
-      if (is_empty(v_[i])) return;  // undefined on the whole box
-    }
-    bool less = cmp.op == TreeOp::less || cmp.op == TreeOp::less_equal;
-    if (negated) less = !less;
-    if (!project_comparison(less, v_[cmp.left], v_[cmp.right])) return;
-    const std::size_t limit = out.size() + cap;
-    backward(cmp, c, v_, box, out, limit);
+    if (!forward_comparison(c, negated, std::span<const I>(box.data(), box.size()))) return;
+    backward(t_.nodes[c], c, v_, box, out, out.size() + cap);
   }
 
   // The backward pass from node i - 1 down to the comparison's first node.
@@ -276,7 +265,9 @@ class Contractor {
     return true;
   }
 
-  bool comparison(std::uint32_t c, bool negated, std::span<I> box) {
+  // The forward pass of comparison c's operands over the box, then the comparison's own
+  // projection onto them: false when no point of the box can satisfy it.
+  bool forward_comparison(std::uint32_t c, bool negated, std::span<const I> box) {
     const Node& cmp = t_.nodes[c];
     for (std::uint32_t i = cmp.first; i < c; ++i) {
       const Node& n = t_.nodes[i];
@@ -287,7 +278,12 @@ class Contractor {
     }
     bool less = cmp.op == TreeOp::less || cmp.op == TreeOp::less_equal;
     if (negated) less = !less;
-    if (!project_comparison(less, v_[cmp.left], v_[cmp.right])) return false;
+    return project_comparison(less, v_[cmp.left], v_[cmp.right]);
+  }
+
+  bool comparison(std::uint32_t c, bool negated, std::span<I> box) {
+    const Node& cmp = t_.nodes[c];
+    if (!forward_comparison(c, negated, box)) return false;
     for (std::uint32_t i = c; i-- > cmp.first;) {
       const Node& n = t_.nodes[i];
       if (n.op == TreeOp::variable) {
