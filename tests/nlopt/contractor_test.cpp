@@ -214,6 +214,58 @@ TEST(Contractor, SeamOfBoxEquivalentDisjunction) {
   EXPECT_EQ(w[1], (intervote::Interval{10, 350}));
 }
 
+// contract_union keeps apart what the hull contraction joins: a disjunction's branches, and the
+// two ranges of abs and min (hand-computed: |x - 2| >= 1 on [0, 5] is [0, 1] and [3, 5]; the
+// sector min(|h - 100|, 360 - |h - 100|) <= 25 on [0, 360] is [75, 125]).
+TEST(Contractor, UnionKeepsPreimagesApart) {
+  const auto d = nltest::xy(-10, 10);
+  const detail::Tree t = detail::parse(*d, "abs(x - 2) >= 1", "f");
+  intervote::BoxList out;
+  ASSERT_TRUE(detail::contract_union(t, nltest::box({{0, 5}, {0, 1}}), Side::set, out));
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0][0], (intervote::Interval{3, 5}));
+  EXPECT_EQ(out[1][0], (intervote::Interval{0, 1}));
+  // The hull contraction of the same predicate keeps the whole range.
+  Box b = nltest::box({{0, 5}, {0, 1}});
+  ASSERT_TRUE(detail::contract(t, b));
+  EXPECT_EQ(b[0], (intervote::Interval{0, 5}));
+
+  const auto sh = nltest::speed_heading();
+  const detail::Tree sector =
+      detail::parse(*sh, "min(abs(heading - 100), 360 - abs(heading - 100)) <= 25", "f");
+  out.clear();
+  ASSERT_TRUE(detail::contract_union(sector, nltest::box({{1, 2}, {0, 360}}), Side::set, out));
+  ASSERT_EQ(out.size(), 1u);  // the other branch, 360 - |h - 100| <= 25, is empty on [0, 360]
+  expect_range(R(out[0][1].lo, out[0][1].hi), 75, 125, 1e-12);
+  // Its complement: the two arcs on either side, apart.
+  out.clear();
+  ASSERT_TRUE(
+      detail::contract_union(sector, nltest::box({{1, 2}, {0, 360}}), Side::complement, out));
+  ASSERT_EQ(out.size(), 2u);
+}
+
+// Deeply nested branching stays bounded: 40 nested abs each with a two-range preimage would be
+// 2^40 backward passes; the union stops branching after a few and joins the rest (sound).
+TEST(Contractor, NestedBranchingIsBounded) {
+  const auto d = nltest::xy(-10, 10);
+  std::string e = "x";
+  for (int k = 0; k < 40; ++k)
+    e = "abs(" + e + " - 0.1)";
+  const detail::Tree t = detail::parse(*d, e + " >= 0.05", "f");
+  intervote::BoxList out;
+  detail::contract_union(t, nltest::box({{-10, 10}, {0, 1}}), Side::set, out, 8);
+  EXPECT_LE(out.size(), 8u);
+  // Sound at points: every sampled x where the predicate holds lies in some box.
+  for (double x = -10; x <= 10; x += 0.01) {
+    const double px[] = {x, 0.5};
+    if (detail::holds(t, px) != detail::Truth::yes) continue;
+    bool in = false;
+    for (const Box& o : out)
+      in = in || (o[0].lo <= x && x <= o[0].hi);
+    EXPECT_TRUE(in) << x;
+  }
+}
+
 TEST(Contractor, NumericTreeContractsNothingAndEmptyStaysEmpty) {
   const auto d = nltest::xy(-10, 10);
   expect_range(contracted(*d, "x + y", ranges({{0, 1}, {0, 1}}))[0], 0, 1);

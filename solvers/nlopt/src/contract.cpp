@@ -199,6 +199,8 @@ class Contractor {
   void comparison_parts(std::uint32_t c, bool negated, const Ranges& box, std::vector<Ranges>& out,
                         std::size_t cap) {
     if (!forward_comparison(c, negated, std::span<const I>(box.data(), box.size()))) return;
+    // Paths that die before the end push nothing: the branch points followed are bounded too.
+    branch_budget_ = 2 * cap;
     backward(t_.nodes[c], c, v_, box, out, out.size() + cap);
   }
 
@@ -213,7 +215,9 @@ class Contractor {
       }
       I first = I::empty(), second = I::empty();
       std::uint32_t on = n.left, other = n.right;
-      if (out.size() + 2 <= limit && branches(n, v, first, second, on, other)) {
+      if (out.size() + 2 <= limit && branch_budget_ > 0 &&
+          branches(n, v, first, second, on, other)) {
+        --branch_budget_;
         // Two ranges for argument `on` (abs), or one argument or the other in range (min, max):
         // each goes on alone.
         Values w = v;
@@ -298,6 +302,7 @@ class Contractor {
  private:
   const Tree& t_;
   Values v_;
+  std::size_t branch_budget_ = 0;
 };
 
 void clear(std::span<I> box) {
