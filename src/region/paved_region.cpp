@@ -253,6 +253,8 @@ void PavedRegion::separate(const Box& b, std::size_t from, BoxList& proved,
         if (outer.front() != p.box) {
           Separating c{std::move(outer.front()), {}, {}};
           clip_all(d, p.outer, c.box, c.outer);
+          // An earlier disjunction's parts that all miss the contracted part: proved outside.
+          if (!p.outer.empty() && c.outer.empty()) continue;
           clip_all(d, p.inner, c.box, c.inner);
           p = std::move(c);
         }

@@ -221,4 +221,26 @@ TEST(PredicatePaving, UndefinedPointsAreNeverProved) {
   EXPECT_FALSE(r->contains({14.001, 1}));
 }
 
+// Two constraints in one paving: a disjunction's parts ([0, 1] and [9, 10]) that the next
+// constraint's contraction ([4, 6]) misses leave nothing, at the first separation.
+TEST(PredicatePaving, ADisjunctionsPartsMissedByTheNextContractionAreOutside) {
+  const auto d = std::make_shared<const Domain>(
+      std::vector<Component>{{"x", 0, 10, false}, {"y", 0, 1, false}});
+  using Mode = PredicateRestriction::Mode;
+  const RestrictionPtr ends =
+      PredicateRestriction::from_expression(d, "x <= 1 || x >= 9", Mode::keep);
+  const RestrictionPtr middle =
+      PredicateRestriction::from_expression(d, "x >= 4 && x <= 6", Mode::keep);
+  const auto base = std::make_shared<BoxRegion>(d, Box{{0, 10}, {0, 1}});
+  const PavedRegion both(base, {ends, middle});
+  EXPECT_TRUE(both.empty());
+  EXPECT_TRUE(both.paving().empty());
+  // And the two in the other order keep what they share: nothing either.
+  EXPECT_TRUE(PavedRegion(base, {middle, ends}).empty());
+  // With an overlap: [0, 1] and [9, 10] against x >= 0.5: [0.5, 1] and [9, 10], two pieces.
+  const RestrictionPtr right = PredicateRestriction::from_expression(d, "x >= 0.5", Mode::keep);
+  const auto two = std::make_shared<PavedRegion>(base, std::vector<RestrictionPtr>{ends, right});
+  EXPECT_EQ(piece_hulls(two), (std::vector<Box>{{{0.5, 1}, {0, 1}}, {{9, 10}, {0, 1}}}));
+}
+
 }  // namespace
