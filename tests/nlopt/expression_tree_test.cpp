@@ -55,10 +55,14 @@ const char* const kExpressions[] = {
 // What the intermediate values at x say about a comparison with muparser: the largest magnitude
 // (its optimiser reassociates some sums and products, x*a + b, constants gathered, so the two
 // evaluations may differ by a few ulps of the terms rather than of the result), and whether sign
-// meets a NaN (muparser's sign(NaN) is 0; ours stays undefined, NaN).
+// meets a NaN (muparser's sign(NaN) is 0; ours stays undefined, NaN; a constant folded to NaN
+// may have been such a sign), and whether asinh meets an argument below -1 (muparser computes
+// it as log(v + sqrt(v * v + 1)), which cancels there: ~1e-12 relative at v = -54, and a power
+// with that exponent multiplies the error).
 struct Intermediates {
   double magnitude = 0;
   bool sign_of_nan = false;
+  bool inexact_reference = false;
 };
 Intermediates inspect(const detail::Tree& t, const Point& x) {
   std::vector<double> v(t.nodes.size());
@@ -80,6 +84,8 @@ Intermediates inspect(const detail::Tree& t, const Point& x) {
       v[i] = detail::apply(n.op, v[n.left], v[n.right]);
     if (std::isfinite(v[i])) r.magnitude = std::max(r.magnitude, std::fabs(v[i]));
     if (n.op == detail::TreeOp::sign && std::isnan(v[n.left])) r.sign_of_nan = true;
+    if (n.op == detail::TreeOp::constant && std::isnan(n.value)) r.sign_of_nan = true;
+    if (n.op == detail::TreeOp::asinh && v[n.left] < -1) r.inexact_reference = true;
   }
   return r;
 }
@@ -97,7 +103,7 @@ int compare(const intervote::Domain& d, const std::string& text, intervote::Rng&
     const Point x{rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-4, 4)};
     const double v = e.value(x), v_mu = mu.eval(x), g = e.evaluate(x);
     const Intermediates in = inspect(e.tree(), x);
-    if (in.sign_of_nan) continue;
+    if (in.sign_of_nan || in.inexact_reference) continue;
     const double tol = 256 * std::numeric_limits<double>::epsilon() * in.magnitude;
     auto near = [&](double a, double b) {
       return close(a, b) || (std::isfinite(a) && std::isfinite(b) && std::fabs(a - b) <= tol);
