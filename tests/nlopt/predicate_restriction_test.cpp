@@ -224,6 +224,27 @@ TEST(PredicateRestriction, ApplyGoesThroughThePaving) {
   EXPECT_EQ(kept->hull()[1], (Interval{10, 20}));
 }
 
+// The separator's two parts (separator.hpp): a box proved outside is all inner part, one proved
+// admitted all outer part, in both modes (found by fuzz_contractor: the inner part of a box
+// proved outside came back empty).
+TEST(PredicateRestriction, SeparatorOfABoxProvedOutsideIsAllInner) {
+  const auto d = nltest::speed_heading();
+  intervote::BoxList outer, inner;
+  const Box far = box({{5, 10}, {350, 10}});
+  const Box near = box({{0, 2}, {350, 10}});
+  for (const auto& r : {PredicateRestriction::from_expression(d, "speed < 3", Mode::keep),
+                        PredicateRestriction::from_expression(d, "!(speed < 3)", Mode::forbid)}) {
+    r->separate(far, outer, inner);
+    EXPECT_TRUE(outer.empty()) << r->description();
+    ASSERT_EQ(inner.size(), 1u) << r->description();
+    EXPECT_EQ(inner.front(), far);
+    r->separate(near, outer, inner);
+    ASSERT_EQ(outer.size(), 1u) << r->description();
+    EXPECT_EQ(outer.front(), near);
+    EXPECT_TRUE(inner.empty()) << r->description();
+  }
+}
+
 TEST(PredicateRestriction, OneRestrictionFromManyThreads) {
   const auto d = nltest::speed_heading();
   const auto r = PredicateRestriction::from_expression(d, kTan, Mode::keep);

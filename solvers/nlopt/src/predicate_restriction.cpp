@@ -156,7 +156,10 @@ void PredicateRestriction::separate(const Box& b, BoxList& outer, BoxList& inner
   using detail::Side;
   const Side admitted = mode_ == Mode::keep ? Side::set : Side::complement;
   const Side refused = mode_ == Mode::keep ? Side::complement : Side::set;
-  if (!detail::contract_union(*tree_, b, admitted, outer)) return;  // proved outside
+  if (!detail::contract_union(*tree_, b, admitted, outer)) {
+    inner.push_back(b);  // proved outside: every point of b is refused
+    return;
+  }
   // The contractors drop undefined points from both sides: where the predicate may be
   // undefined, nothing is proved admitted.
   if (!defined_everywhere_ && g(b).maybe_undefined()) {
