@@ -22,6 +22,7 @@
 #include <string_view>
 #include <vector>
 
+#include "formula_fuzz_support.hpp"
 #include "fuzz_support.hpp"
 #include "intervote/error.hpp"
 #include "intervote/geometry/box.hpp"
@@ -31,47 +32,12 @@
 namespace {
 
 using namespace intervote;
+using fuzz::hash;
+using fuzz::random_box;
+using fuzz::random_point;
 
 const Domain& domain() {
-  static const Domain d({{"x", -4, 4, false}, {"y", 0, 10, false}, {"h", 0, 360, true}});
-  return d;
-}
-
-// FNV-1a: the boxes and points depend on the text, deterministically.
-std::uint64_t hash(std::string_view s) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : s)
-    h = (h ^ c) * 1099511628211ull;
-  return h;
-}
-
-// A box of the domain: component i from a random start, of a random fraction of its width
-// (0 gives a point; on the circle the arc may pass the seam).
-Box random_box(const Domain& d, Rng& rng) {
-  Box b;
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    const Component& c = d[i];
-    const double fraction = std::array{0.0, 1e-9, 0.01, 0.25, 1.0}[rng.index(5)];
-    const double w = fraction * c.width();
-    if (c.circular) {
-      const double lo = c.min + rng.uniform() * c.width();
-      b.push_back(w == c.width() ? whole(c) : make_interval(c, lo, wrap(c, lo + w), true, "box"));
-    } else {
-      const double lo = c.min + rng.uniform() * (c.width() - w);
-      b.push_back({lo, std::min(lo + w, c.max)});
-    }
-  }
-  return b;
-}
-
-Point random_point(const Domain& d, const Box& b, Rng& rng) {
-  Point x(d.size());
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    const double w = width(d[i], b[i]);
-    x[i] = d[i].circular ? wrap(d[i], b[i].lo + rng.uniform() * w)
-                         : std::min(b[i].lo + rng.uniform() * w, b[i].hi);
-  }
-  return x;
+  return fuzz::formula_domain();
 }
 
 // Units in the last place of the larger bound.
