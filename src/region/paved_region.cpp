@@ -228,96 +228,84 @@ void PavedRegion::separate(const Box& b, std::size_t from, BoxList& proved,
   undecided.clear();
   const Verdict base = from > 0 ? Verdict::inside : base_->classify(b);
   if (base == Verdict::outside) return;
-  std::vector<Separating> parts{{b, {}, {}}};
-  if (base == Verdict::boundary) parts.front().inner.push_back(b);
-  std::vector<Separating> next;
+  // One part, narrowed constraint by constraint; a constraint that proves it outside ends it.
+  Separating p{b, {}, {}};
+  if (base == Verdict::boundary) p.inner.push_back(b);
   BoxList outer, inner, clipped;
   for (std::size_t k = from; k < constraints_.size(); ++k) {
     const RestrictionPtr& r = constraints_[k];
-    next.clear();
     const Separator* sep = r->separator();
-    for (Separating& p : parts) {
-      if (!sep) {
-        const Verdict v = r->classify(p.box);
-        if (v == Verdict::outside) continue;
-        if (v == Verdict::boundary) p.inner = BoxList{p.box};
-        next.push_back(std::move(p));
-        continue;
-      }
-      sep->separate(p.box, outer, inner);
-      if (outer.empty()) continue;  // proved outside
-      for (Box& u : inner)
-        p.inner.push_back(std::move(u));
-      if (outer.size() == 1) {
-        // A contraction: the part shrinks to it, its other boxes with it.
-        if (outer.front() != p.box) {
-          Separating c{std::move(outer.front()), {}, {}};
-          clip_all(d, p.outer, c.box, c.outer);
-          // An earlier disjunction's parts that all miss the contracted part: proved outside.
-          if (!p.outer.empty() && c.outer.empty()) continue;
-          clip_all(d, p.inner, c.box, c.inner);
-          p = std::move(c);
-        }
-      } else if (p.outer.empty()) {
-        p.outer = std::move(outer);
-      } else {
-        // Two disjunctions: their parts meet pairwise.
-        clipped.clear();
-        for (const Box& o : outer)
-          clip_all(d, p.outer, o, clipped);
-        if (clipped.empty()) continue;
-        p.outer = std::move(clipped);
-      }
-      cap(d, p.outer);
-      cap(d, p.inner);
-      next.push_back(std::move(p));
+    if (!sep) {
+      const Verdict v = r->classify(p.box);
+      if (v == Verdict::outside) return;
+      if (v == Verdict::boundary) p.inner = BoxList{p.box};
+      continue;
     }
-    std::swap(parts, next);
+    sep->separate(p.box, outer, inner);
+    if (outer.empty()) return;  // proved outside
+    for (Box& u : inner)
+      p.inner.push_back(std::move(u));
+    if (outer.size() == 1) {
+      // A contraction: the part shrinks to it, its other boxes with it.
+      if (outer.front() != p.box) {
+        Separating c{std::move(outer.front()), {}, {}};
+        clip_all(d, p.outer, c.box, c.outer);
+        // An earlier disjunction's parts that all miss the contracted part: proved outside.
+        if (!p.outer.empty() && c.outer.empty()) return;
+        clip_all(d, p.inner, c.box, c.inner);
+        p = std::move(c);
+      }
+    } else if (p.outer.empty()) {
+      p.outer = std::move(outer);
+    } else {
+      // Two disjunctions: their parts meet pairwise.
+      clipped.clear();
+      for (const Box& o : outer)
+        clip_all(d, p.outer, o, clipped);
+      if (clipped.empty()) return;
+      p.outer = std::move(clipped);
+    }
+    cap(d, p.outer);
+    cap(d, p.inner);
   }
   // What no inner part holds is proved (cut off with the box algebra, as the box path cuts);
   // each inner part, within the outer parts, is left undecided (disjoint from the proved
   // boxes' interiors and from each other).
-  BoxList left, rest, piece;
-  for (Separating& p : parts) {
-    left = BoxList{p.box};
-    const std::size_t first_undecided = undecided.size();
-    for (const Box& u : p.inner) {
-      piece.clear();
-      clip_all(d, left, u, piece);
-      for (Box& x : piece) {
-        if (p.outer.empty()) {
-          undecided.push_back(std::move(x));
-          continue;
-        }
-        // Within the outer parts, each counted once.
-        BoxList seen;
-        for (const Box& o : p.outer) {
-          BoxList in;
-          intersect(d, x, o, in);
-          for (const Box& y : seen) {
-            BoxList cut;
-            if (forbid_boxes(d, as_span(in), y, cut)) in = std::move(cut);
-          }
-          for (Box& z : in)
-            undecided.push_back(std::move(z));
-          seen.push_back(o);
-        }
+  BoxList left{p.box}, rest, piece;
+  for (const Box& u : p.inner) {
+    piece.clear();
+    clip_all(d, left, u, piece);
+    for (Box& x : piece) {
+      if (p.outer.empty()) {
+        undecided.push_back(std::move(x));
+        continue;
       }
-      if (forbid_boxes(d, as_span(left), u, rest)) std::swap(left, rest);
-      if (left.empty()) break;
-      if (left.size() > kMaxFragments) {
-        // Overlapping inner parts cut the rest into too many boxes: the part is left
-        // undecided whole (bisection then separates smaller boxes).
-        undecided.erase(undecided.begin() + static_cast<std::ptrdiff_t>(first_undecided),
-                        undecided.end());
-        undecided.push_back(p.box);
-        left.clear();
-        break;
+      // Within the outer parts, each counted once.
+      BoxList seen;
+      for (const Box& o : p.outer) {
+        BoxList in;
+        intersect(d, x, o, in);
+        for (const Box& y : seen) {
+          BoxList cut;
+          if (forbid_boxes(d, as_span(in), y, cut)) in = std::move(cut);
+        }
+        for (Box& z : in)
+          undecided.push_back(std::move(z));
+        seen.push_back(o);
       }
     }
-    for (Box& x : left)
-      proved.push_back(std::move(x));
+    if (forbid_boxes(d, as_span(left), u, rest)) std::swap(left, rest);
+    if (left.empty()) break;
+    if (left.size() > kMaxFragments) {
+      // Overlapping inner parts cut the rest into too many boxes: the part is left undecided
+      // whole (bisection then separates smaller boxes).
+      undecided = BoxList{p.box};
+      left.clear();
+      break;
+    }
   }
+  for (Box& x : left)
+    proved.push_back(std::move(x));
   // An undecided face that the proved boxes and the full undecided ones cover adds nothing to
   // the set's closure (the face of a restriction's bound between two proved boxes).
   if (dimension(b) == 0) return;
