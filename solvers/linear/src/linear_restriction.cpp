@@ -1,0 +1,130 @@
+#include "intervote/linear/linear_restriction.hpp"
+
+#include <cmath>
+
+#include "intervote/error.hpp"
+#include "intervote/linear/polytope_region.hpp"
+
+#include "polytope_support.hpp"
+
+namespace intervote::linear {
+
+using namespace detail;
+
+LinearRestriction::LinearRestriction(std::shared_ptr<const Domain> domain,
+                                     const std::vector<HalfSpace>& halves, Mode mode,
+                                     const std::string& field)
+    : domain_(std::move(domain)), mode_(mode) {
+  const Domain& d = *domain_;
+  if (halves.empty()) throw InputError(field, "expected at least one half-space");
+  // Every half-space over the components it names, then one polytope over all of them.
+  set_.box = whole(d);
+  std::vector<std::size_t> over;
+  std::vector<std::vector<double>> rows;  // over all components
+  std::vector<double> bounds;
+  for (std::size_t k = 0; k < halves.size(); ++k) {
+    const std::string f = field + '[' + std::to_string(k) + ']';
+    std::vector<double> row(d.size(), 0.0);
+    std::vector<bool> named(d.size(), false);
+    for (const auto& [name, value] : halves[k].a) {
+      const std::string fa = f + ".a." + name;
+      const std::size_t i = d.index(name, fa);
+      if (named[i]) throw InputError(fa, "component named twice");
+      named[i] = true;
+      if (!std::isfinite(value)) throw InputError(fa, "expected a finite coefficient");
+      row[i] = value;
+    }
+    bool nonzero = false;
+    for (double v : row)
+      nonzero = nonzero || v != 0;
+    if (!nonzero) throw InputError(f + ".a", "expected a non-zero coefficient");
+    if (!std::isfinite(halves[k].le)) throw InputError(f + ".le", "expected a finite bound");
+    rows.push_back(std::move(row));
+    bounds.push_back(halves[k].le);
+  }
+  for (std::size_t c = 0; c < d.size(); ++c)
+    for (const auto& row : rows)
+      if (row[c] != 0) {
+        over.push_back(c);
+        break;
+      }
+  set_.over = over;
+  set_.a = Matrix(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(over.size()));
+  set_.b = Vector(static_cast<Eigen::Index>(rows.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    for (std::size_t j = 0; j < over.size(); ++j)
+      set_.a(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = rows[i][over[j]];
+    set_.b(static_cast<Eigen::Index>(i)) = bounds[i];
+  }
+  empty_ = !simplify(d, set_) || !(set_.facets() <= 1 || program(set_).feasible());
+  if (!empty_ && set_.is_box())
+    box_ = std::make_shared<BoxRestriction>(domain_, linear::hull(d, set_), mode_);
+}
+
+RegionPtr LinearRestriction::apply(const RegionPtr& region) const {
+  if (box_) return box_->apply(region);
+  if (region->empty()) return region;
+  if (empty_) {
+    if (mode_ == Mode::forbid) return region;
+    return PolytopeRegion::make(region->domain_ptr(), {});
+  }
+  const auto keep_or_forbid = [&](std::span<const Polytope> parts) {
+    return mode_ == Mode::keep ? PolytopeRegion::keep_set(domain_, parts, set_)
+                               : PolytopeRegion::forbid_set(domain_, parts, set_);
+  };
+  if (const BoxList* boxes = region->as_boxes())
+    return keep_or_forbid(PolytopeRegion::parts_of(as_span(*boxes)));
+  if (const auto* p = dynamic_cast<const PolytopeRegion*>(region.get()))
+    return keep_or_forbid(p->parts());
+  return region->constrain(shared_from_this());
+}
+
+bool LinearRestriction::admits(const Point& x) const {
+  if (box_) return box_->admits(x);
+  if (empty_) return mode_ == Mode::forbid;
+  if (mode_ == Mode::keep) return contains(*domain_, set_, x);
+  // x ∈ cl(F) = the complement of R's interior: some facet of R, or a bound of its box that is
+  // inside the domain, holds x on or beyond it.
+  const Domain& d = *domain_;
+  for (std::size_t c = 0; c < d.size(); ++c) {
+    const Interval& r = set_.box[c];
+    if (d[c].circular) {
+      if (r == whole(d[c])) continue;
+      const double t = wrap(d[c], x[c]);
+      if (!intervote::contains(d[c], r, t) || t == r.lo || t == wrap(d[c], r.hi)) return true;
+      continue;
+    }
+    const bool above = r.lo < x[c] || (r.lo <= d[c].min && r.lo <= x[c]);
+    const bool below = x[c] < r.hi || (r.hi >= d[c].max && x[c] <= r.hi);
+    if (!(above && below)) return true;
+  }
+  // On a circle the seam's point reads as min and as max: inside R's interior only when every
+  // reading is strictly inside every facet.
+  std::vector<double> v = restrict_to(set_, x);
+  std::vector<std::size_t> seam;
+  for (std::size_t j = 0; j < set_.over.size(); ++j) {
+    const Component& c = d[set_.over[j]];
+    if (c.circular && v[j] == c.min) seam.push_back(j);
+  }
+  for (std::size_t mask = 0; mask < (std::size_t{1} << seam.size()); ++mask) {
+    for (std::size_t k = 0; k < seam.size(); ++k) {
+      const Component& c = d[set_.over[seam[k]]];
+      v[seam[k]] = (mask >> k) & 1 ? c.max : c.min;
+    }
+    for (std::size_t i = 0; i < set_.facets(); ++i)
+      if (affine_sign(facet(set_, i), v, set_.b(static_cast<Eigen::Index>(i))) >= 0) return true;
+  }
+  return false;
+}
+
+Verdict LinearRestriction::classify(const Box& b) const {
+  if (box_) return box_->classify(b);
+  if (empty_) return mode_ == Mode::keep ? Verdict::outside : Verdict::inside;
+  const PolytopeRegion set(domain_, {set_});
+  const Verdict v = set.classify(b);
+  if (mode_ == Mode::keep || v == Verdict::boundary) return v;
+  // F is the complement of R: inside R is outside cl(F), outside R inside it.
+  return v == Verdict::inside ? Verdict::outside : Verdict::inside;
+}
+
+}  // namespace intervote::linear

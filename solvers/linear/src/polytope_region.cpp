@@ -1,0 +1,266 @@
+#include "intervote/linear/polytope_region.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "intervote/random.hpp"
+#include "intervote/region/box_region.hpp"
+#include "intervote/region/connected.hpp"
+#include "intervote/restriction/restriction.hpp"
+
+#include "polytope_support.hpp"
+
+namespace intervote::linear {
+
+using namespace detail;
+
+PolytopeRegion::PolytopeRegion(std::shared_ptr<const Domain> domain, std::vector<Polytope> parts)
+    : Region(std::move(domain)), parts_(std::move(parts)) {}
+
+RegionPtr PolytopeRegion::make(std::shared_ptr<const Domain> domain, std::vector<Polytope> parts) {
+  const bool boxes = std::all_of(parts.begin(), parts.end(),
+                                 [](const Polytope& p) { return p.is_box(); });
+  if (!boxes) return std::make_shared<PolytopeRegion>(std::move(domain), std::move(parts));
+  BoxList out;
+  for (const Polytope& p : parts)
+    out.push_back(linear::hull(*domain, p));  // the box itself, in the core's stored form
+  return std::make_shared<BoxRegion>(std::move(domain), std::move(out));
+}
+
+std::vector<Polytope> PolytopeRegion::parts_of(std::span<const Box> boxes) {
+  std::vector<Polytope> out;
+  out.reserve(boxes.size());
+  for (const Box& b : boxes)
+    out.push_back(from_box(b));
+  return out;
+}
+
+RegionPtr PolytopeRegion::keep_set(const std::shared_ptr<const Domain>& domain,
+                                   std::span<const Polytope> parts, const Polytope& f) {
+  PolytopeList out;
+  for (const Polytope& p : parts)
+    intersect(*domain, p, f, out);
+  return make(domain, std::vector<Polytope>(out.begin(), out.end()));
+}
+
+RegionPtr PolytopeRegion::forbid_set(const std::shared_ptr<const Domain>& domain,
+                                     std::span<const Polytope> parts, const Polytope& r) {
+  PolytopeList out;
+  for (const Polytope& p : parts)
+    subtract(*domain, p, r, out);
+  return make(domain, std::vector<Polytope>(out.begin(), out.end()));
+}
+
+Box PolytopeRegion::hull() const {
+  std::call_once(hull_once_, [&] {
+    std::vector<Box> hulls;
+    hulls.reserve(parts_.size());
+    for (const Polytope& p : parts_)
+      hulls.push_back(linear::hull(domain(), p));
+    hull_ = intervote::hull(domain(), std::span<const Box>(hulls));
+  });
+  return hull_;
+}
+
+bool PolytopeRegion::contains(const Point& x) const {
+  return std::any_of(parts_.begin(), parts_.end(),
+                     [&](const Polytope& p) { return linear::contains(domain(), p, x); });
+}
+
+double PolytopeRegion::measure() const {
+  double m = 0;
+  for (const Polytope& p : parts_)
+    m += volume(domain(), p);
+  return m;
+}
+
+RegionList PolytopeRegion::pieces() const {
+  if (parts_.size() == 1) return cells();
+  std::vector<Box> hulls;
+  for (const Polytope& p : parts_)
+    hulls.push_back(linear::hull(domain(), p));
+  // Closed parts that share a point are one piece: hulls first, an exact program after.
+  const auto groups = connected_groups(parts_.size(), [&](std::size_t i, std::size_t j) {
+    return intersects(domain(), hulls[i], hulls[j]) && touch(domain(), parts_[i], parts_[j]);
+  });
+  if (groups.size() == 1)
+    if (RegionPtr self = shared_self()) return {self};
+  RegionList out;
+  for (const auto& g : groups) {
+    std::vector<Polytope> ps;
+    for (std::size_t i : g)
+      ps.push_back(parts_[i]);
+    out.push_back(make(domain_ptr(), std::move(ps)));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const RegionPtr& a, const RegionPtr& b) {
+    return canonical_less(a->hull(), b->hull());
+  });
+  return out;
+}
+
+RegionList PolytopeRegion::cells() const {
+  if (parts_.size() == 1)
+    if (RegionPtr self = shared_self()) return {self};
+  RegionList out;
+  for (const Polytope& p : parts_)
+    out.push_back(make(domain_ptr(), {p}));
+  return out;
+}
+
+namespace {
+
+// Where box b lies relative to one part: exact against each facet alone (inside every facet,
+// or beyond one), else boundary.
+Verdict classify_part(const Domain& d, const Polytope& p, const Box& b) {
+  if (!intersects(d, p.box, b)) return Verdict::outside;
+  PolytopeList bands;
+  band_parts(d, from_box(b), p.over, bands);
+  bool all_inside = true, all_outside = true;
+  std::vector<double> lo, hi;
+  for (const Polytope& bb : bands) {
+    bool in = inside(d, bb.box, p.box), out = false;
+    for (std::size_t i = 0; i < p.facets(); ++i) {
+      const auto row = facet(p, i);
+      lo.resize(row.size());
+      hi.resize(row.size());
+      for (std::size_t j = 0; j < row.size(); ++j) {
+        const Interval& v = bb.box[p.over[j]];
+        lo[j] = row[j] > 0 ? v.lo : v.hi;
+        hi[j] = row[j] > 0 ? v.hi : v.lo;
+      }
+      const double bound = p.b(static_cast<Eigen::Index>(i));
+      if (affine_sign(row, lo, bound) > 0) out = true;
+      if (affine_sign(row, hi, bound) > 0) in = false;
+    }
+    all_inside = all_inside && in;
+    all_outside = all_outside && out;
+  }
+  if (all_inside) return Verdict::inside;
+  return all_outside ? Verdict::outside : Verdict::boundary;
+}
+
+}  // namespace
+
+Verdict PolytopeRegion::classify(const Box& b) const {
+  bool meets = false;
+  for (const Polytope& p : parts_) {
+    const Verdict v = classify_part(domain(), p, b);
+    if (v == Verdict::inside) return v;
+    meets = meets || v == Verdict::boundary;
+  }
+  return meets ? Verdict::boundary : Verdict::outside;
+}
+
+RegionPtr PolytopeRegion::keep(const Box& k) const {
+  return keep_set(domain_ptr(), parts_, from_box(k));
+}
+
+RegionPtr PolytopeRegion::forbid(const Box& r) const {
+  return forbid_set(domain_ptr(), parts_, from_box(r));
+}
+
+namespace {
+
+// The double point nearest to x that p holds, from the exact projection: the rounded point, or
+// one of its neighbours a step of one ulp away on the coupled components.
+std::optional<Point> nearest_in(const Domain& d, const Polytope& p, const Point& x) {
+  if (p.is_box()) return intervote::nearest(d, p.box, x);
+  Point base = intervote::nearest(d, p.box, x);  // the free components
+  const std::size_t m = p.over.size();
+  std::vector<double> weight(m);
+  for (std::size_t j = 0; j < m; ++j) {
+    const double w = d[p.over[j]].width();
+    weight[j] = 1.0 / (w * w);
+  }
+  // On a circle the nearest reading of x: itself or one period away.
+  std::vector<std::size_t> circ;
+  for (std::size_t j = 0; j < m; ++j)
+    if (d[p.over[j]].circular) circ.push_back(j);
+  std::optional<Point> best;
+  double best_distance = 0;
+  std::size_t readings = 1;
+  for (std::size_t k = 0; k < circ.size(); ++k)
+    readings *= 3;
+  const Program lp = program(p);
+  for (std::size_t code = 0; code < readings; ++code) {
+    std::vector<double> target = restrict_to(p, x);
+    std::size_t c = code;
+    for (std::size_t k : circ) {
+      const double shift = static_cast<double>(static_cast<int>(c % 3) - 1) * d[p.over[k]].width();
+      target[k] += shift;
+      c /= 3;
+    }
+    const auto exact = lp.nearest(target, weight);
+    if (!exact) return std::nullopt;
+    std::vector<double> rounded(m);
+    for (std::size_t j = 0; j < m; ++j)
+      rounded[j] = (*exact)[j].get_d();
+    std::size_t tries = 1;
+    for (std::size_t j = 0; j < m; ++j)
+      tries *= 3;
+    for (std::size_t t = 0; t < tries; ++t) {
+      Point y = base;
+      std::size_t u = t;
+      for (std::size_t j = 0; j < m; ++j) {
+        double v = rounded[j];
+        if (u % 3 == 1) v = std::nextafter(v, -INFINITY);
+        if (u % 3 == 2) v = std::nextafter(v, INFINITY);
+        u /= 3;
+        y[p.over[j]] = wrap(d[p.over[j]], v);
+      }
+      if (!linear::contains(d, p, y)) continue;
+      const double dist = normalized_distance(d, x, y);
+      if (!best || dist < best_distance) {
+        best = y;
+        best_distance = dist;
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+std::optional<Point> PolytopeRegion::nearest(const Point& x) const {
+  std::optional<Point> best;
+  double best_distance = 0;
+  for (const Polytope& p : parts_) {
+    auto y = nearest_in(domain(), p, x);
+    if (!y) continue;
+    const double dist = normalized_distance(domain(), x, *y);
+    if (!best || dist < best_distance) {
+      best = std::move(y);
+      best_distance = dist;
+    }
+  }
+  return best;
+}
+
+std::optional<Point> PolytopeRegion::sample(Rng& rng) const {
+  if (parts_.empty()) return std::nullopt;
+  // A part by its volume (the parts overlap only on boundaries); without volume, the first.
+  std::vector<double> weight(parts_.size());
+  double total = 0;
+  for (std::size_t i = 0; i < parts_.size(); ++i)
+    total += weight[i] = volume(domain(), parts_[i]);
+  std::size_t pick = 0;
+  if (total > 0) {
+    double u = rng.uniform() * total;
+    for (std::size_t i = 0; i < parts_.size(); ++i) {
+      if (weight[i] == 0) continue;
+      pick = i;
+      if (u < weight[i]) break;
+      u -= weight[i];
+    }
+  }
+  const Polytope& p = parts_[pick];
+  const Box h = linear::hull(domain(), p);
+  const BoxRegion box(domain_ptr(), h);
+  for (int attempt = 0; attempt < 256; ++attempt) {
+    auto x = box.sample(rng);
+    if (x && linear::contains(domain(), p, *x)) return x;
+  }
+  return nearest_in(domain(), p, midpoint(domain(), h));
+}
+
+}  // namespace intervote::linear

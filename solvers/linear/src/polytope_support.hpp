@@ -1,0 +1,41 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "intervote/linear/polytope.hpp"
+
+#include "exact_lp.hpp"
+
+namespace intervote::linear::detail {
+
+// Row i of p's facets as a contiguous span (the matrix is row-major).
+inline std::span<const double> facet(const Polytope& p, std::size_t i) {
+  return {p.a.data() + i * static_cast<std::size_t>(p.a.cols()), static_cast<std::size_t>(p.a.cols())};
+}
+
+// The union of two increasing component lists.
+std::vector<std::size_t> merge(const std::vector<std::size_t>& a, const std::vector<std::size_t>& b);
+// p's facets rewritten over `over` (a superset of p.over), zero columns where p has none.
+Matrix widen(const Polytope& p, const std::vector<std::size_t>& over);
+// Appends q's facets to p (p.over becomes the union).
+void add_facets(Polytope& p, const Polytope& q);
+void add_facet(Polytope& p, std::span<const double> a, double b);
+
+// Cuts p into parts whose intervals on `comps` lie in the band [min, max] (an arc through the
+// seam becomes its two sides), appended to `out`.
+void band_parts(const Domain& d, const Polytope& p, const std::vector<std::size_t>& comps,
+                PolytopeList& out);
+
+// Exact clean-up: folds facets over one component whose bound is a double into the box, drops
+// facets the box satisfies everywhere, and the components no facet uses from `over`. False
+// when a facet excludes the whole box (p is then empty).
+bool simplify(const Domain& d, Polytope& p);
+
+// The linear program of p over its `over` components (variables in that order).
+Program program(const Polytope& p);
+
+// Values of x on p's `over` components.
+std::vector<double> restrict_to(const Polytope& p, const Point& x);
+
+}  // namespace intervote::linear::detail

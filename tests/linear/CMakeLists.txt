@@ -1,0 +1,7 @@
+# Tests of intervote::linear (linear restrictions, polytope regions).
+function(intervote_linear_test name)
+  intervote_test(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE intervote::linear)
+endfunction()
+
+intervote_linear_test(test_linear_cases polytope_cases_test.cpp)
