@@ -5,3 +5,5 @@ function(intervote_linear_test name)
 endfunction()
 
 intervote_linear_test(test_linear_cases polytope_cases_test.cpp)
+intervote_linear_test(test_linear_cross_path cross_path_test.cpp)
+target_link_libraries(test_linear_cross_path PRIVATE intervote::builtins)

@@ -83,8 +83,8 @@ TEST(LinearCases, HullBoundsThatAreNotDoublesRoundOutward) {
 TEST(LinearCases, DiagonalStripSplitsARectangle) {
   const auto d = plane(4, 1);
   // Forbid 1 <= x + y <= 2: left x + y <= 1 (area 0.5), right x + y >= 2 (area 2.5).
-  const RegionPtr r = apply(d, {{0, 4}, {0, 1}},
-                            {{{{"x", -1}, {"y", -1}}, -1}, {{{"x", 1}, {"y", 1}}, 2}}, Mode::forbid);
+  const RegionPtr r = apply(
+      d, {{0, 4}, {0, 1}}, {{{{"x", -1}, {"y", -1}}, -1}, {{{"x", 1}, {"y", 1}}, 2}}, Mode::forbid);
   const auto pieces = r->pieces();
   ASSERT_EQ(pieces.size(), 2u);
   EXPECT_EQ(pieces[0]->hull(), (Box{{0, 1}, {0, 1}}));
@@ -117,9 +117,9 @@ TEST(LinearCases, SimplexInACube) {
   EXPECT_NEAR(forbid->measure(), 5.0 / 6, 1e-12);
   EXPECT_EQ(forbid->pieces().size(), 1u);
   // A slab x + y + z in [1, 2] of the cube: the two corners apart.
-  const RegionPtr slab = apply(d, {{0, 1}, {0, 1}, {0, 1}},
-                               {{{{"x", -1}, {"y", -1}, {"z", -1}}, -1}, {{{"x", 1}, {"y", 1}, {"z", 1}}, 2}},
-                               Mode::forbid);
+  const RegionPtr slab = apply(
+      d, {{0, 1}, {0, 1}, {0, 1}},
+      {{{{"x", -1}, {"y", -1}, {"z", -1}}, -1}, {{{"x", 1}, {"y", 1}, {"z", 1}}, 2}}, Mode::forbid);
   EXPECT_EQ(slab->pieces().size(), 2u);
   EXPECT_NEAR(slab->measure(), 2.0 / 6, 1e-12);
 }
@@ -128,8 +128,8 @@ TEST(LinearCases, ThreeComponentsCoupledSpeedTurn) {
   // speed + 0.5 turn <= 2 over speed [0, 3], heading (circular), turn [-1, 1].
   const auto d = std::make_shared<const Domain>(std::vector<Component>{
       {"speed", 0, 3, false}, {"heading", 0, 360, true}, {"turn", -1, 1, false}});
-  const RegionPtr r = apply(d, {{1, 3}, {350, 10}, {-1, 1}},
-                            {{{{"speed", 1}, {"turn", 0.5}}, 2}}, Mode::keep);
+  const RegionPtr r =
+      apply(d, {{1, 3}, {350, 10}, {-1, 1}}, {{{{"speed", 1}, {"turn", 0.5}}, 2}}, Mode::keep);
   EXPECT_EQ(r->hull(), (Box{{1, 2.5}, {350, 10}, {-1, 1}}));
   // 20 degrees of heading times the trapezoid over (speed, turn): speed from 1 to 2 - turn / 2,
   // whose length 1 - turn / 2 integrates to 2 over turn in [-1, 1].

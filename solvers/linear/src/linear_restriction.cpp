@@ -1,6 +1,7 @@
 #include "intervote/linear/linear_restriction.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "intervote/error.hpp"
 #include "intervote/linear/polytope_region.hpp"
@@ -10,6 +11,40 @@
 namespace intervote::linear {
 
 using namespace detail;
+
+namespace {
+
+// The box the half-spaces are when each bounds one component at a bound that is a double
+// (b / a exact): unnamed sides at the domain's bounds; on a circle clamped to [min, max], the
+// seam's point stored as min. An empty box (some lo > hi) when they exclude each other; nullopt
+// when they are no box.
+std::optional<Box> as_box_bounds(const Domain& d, const std::vector<std::vector<double>>& rows,
+                                 const std::vector<double>& bounds) {
+  Box box = whole(d);
+  std::vector<double> lo(d.size(), -INFINITY), hi(d.size(), INFINITY);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    std::size_t at = d.size(), nonzero = 0;
+    for (std::size_t c = 0; c < d.size(); ++c)
+      if (rows[i][c] != 0) ++nonzero, at = c;
+    if (nonzero != 1) return std::nullopt;
+    const double a = rows[i][at], b = bounds[i], q = b / a;
+    if (!std::isfinite(q) || std::fma(a, q, -b) != 0) return std::nullopt;
+    if (a > 0)
+      hi[at] = std::min(hi[at], q);
+    else
+      lo[at] = std::max(lo[at], q);
+  }
+  for (std::size_t c = 0; c < d.size(); ++c) {
+    Interval v{std::isfinite(lo[c]) ? lo[c] : d[c].min, std::isfinite(hi[c]) ? hi[c] : d[c].max};
+    if (d[c].circular) v = {std::max(v.lo, d[c].min), std::min(v.hi, d[c].max)};
+    if (v.lo > v.hi) return Box{};
+    if (d[c].circular && v.lo == d[c].max) v = {d[c].min, d[c].min};
+    box[c] = v;
+  }
+  return box;
+}
+
+}  // namespace
 
 LinearRestriction::LinearRestriction(std::shared_ptr<const Domain> domain,
                                      const std::vector<HalfSpace>& halves, Mode mode,
@@ -42,6 +77,12 @@ LinearRestriction::LinearRestriction(std::shared_ptr<const Domain> domain,
     rows.push_back(std::move(row));
     bounds.push_back(halves[k].le);
   }
+  if (auto box = as_box_bounds(d, rows, bounds)) {
+    // Each half-space bounds one component at a double: the box restriction, its bounds as
+    // written (past the domain too, as a box restriction's may be).
+    if (!box->empty()) box_ = std::make_shared<BoxRestriction>(domain_, *box, mode_);
+    empty_ = box->empty();
+  }
   for (std::size_t c = 0; c < d.size(); ++c)
     for (const auto& row : rows)
       if (row[c] != 0) {
@@ -56,9 +97,8 @@ LinearRestriction::LinearRestriction(std::shared_ptr<const Domain> domain,
       set_.a(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = rows[i][over[j]];
     set_.b(static_cast<Eigen::Index>(i)) = bounds[i];
   }
-  empty_ = !simplify(d, set_) || !(set_.facets() <= 1 || program(set_).feasible());
-  if (!empty_ && set_.is_box())
-    box_ = std::make_shared<BoxRestriction>(domain_, linear::hull(d, set_), mode_);
+  if (!box_ && !empty_)
+    empty_ = !simplify(d, set_) || !(set_.facets() <= 1 || program(set_).feasible());
 }
 
 RegionPtr LinearRestriction::apply(const RegionPtr& region) const {

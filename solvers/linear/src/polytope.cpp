@@ -51,7 +51,8 @@ bool has(const std::vector<std::size_t>& over, std::size_t c) {
 
 // Whether some point of p has x_c strictly beyond `value` (above when `above`).
 bool beyond(const Polytope& p, std::size_t c, double value, bool above) {
-  const auto j = static_cast<std::size_t>(std::lower_bound(p.over.begin(), p.over.end(), c) - p.over.begin());
+  const auto j =
+      static_cast<std::size_t>(std::lower_bound(p.over.begin(), p.over.end(), c) - p.over.begin());
   if (j == p.over.size() || p.over[j] != c) {
     const Interval& v = p.box[c];
     return above ? v.hi > value : v.lo < value;
@@ -80,7 +81,7 @@ void peel_facets(const Domain& d, const Polytope& p, const Polytope& q, Polytope
       c[j] = qa(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
     const double b = q.b(static_cast<Eigen::Index>(i));
     const auto opt = program(inside).optimum(c, true);
-    if (!opt) return;  // nothing of p is left inside q's facets so far
+    if (!opt) return;                            // nothing of p is left inside q's facets so far
     if (cmp(*opt, mpq_class(b)) <= 0) continue;  // p lies inside facet i: nothing outside it
     Polytope piece = inside;
     std::vector<double> minus(c.size());
@@ -194,7 +195,8 @@ void intersect_from(const Domain& d, const Polytope& p, const Polytope& q,
     // Both in the band: the plain intersection (a meeting only across the seam, where both
     // carry facets on the component, is a lower-dimensional slice this leaves out).
     const Interval a = p.box[i], b = q.box[i];
-    if (std::max(a.lo, b.lo) <= std::min(a.hi, b.hi)) parts.push_back({std::max(a.lo, b.lo), std::min(a.hi, b.hi)});
+    if (std::max(a.lo, b.lo) <= std::min(a.hi, b.hi))
+      parts.push_back({std::max(a.lo, b.lo), std::min(a.hi, b.hi)});
   } else {
     intersection(d[i], p.box[i], q.box[i], parts);
   }

@@ -18,8 +18,8 @@ PolytopeRegion::PolytopeRegion(std::shared_ptr<const Domain> domain, std::vector
     : Region(std::move(domain)), parts_(std::move(parts)) {}
 
 RegionPtr PolytopeRegion::make(std::shared_ptr<const Domain> domain, std::vector<Polytope> parts) {
-  const bool boxes = std::all_of(parts.begin(), parts.end(),
-                                 [](const Polytope& p) { return p.is_box(); });
+  const bool boxes =
+      std::all_of(parts.begin(), parts.end(), [](const Polytope& p) { return p.is_box(); });
   if (!boxes) return std::make_shared<PolytopeRegion>(std::move(domain), std::move(parts));
   BoxList out;
   for (const Polytope& p : parts)

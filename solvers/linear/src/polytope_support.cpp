@@ -18,7 +18,8 @@ Matrix widen(const Polytope& p, const std::vector<std::size_t>& over) {
   Matrix out = Matrix::Zero(p.a.rows(), static_cast<Eigen::Index>(over.size()));
   std::size_t k = 0;
   for (std::size_t j = 0; j < over.size() && k < p.over.size(); ++j)
-    if (over[j] == p.over[k]) out.col(static_cast<Eigen::Index>(j)) = p.a.col(static_cast<Eigen::Index>(k++));
+    if (over[j] == p.over[k])
+      out.col(static_cast<Eigen::Index>(j)) = p.a.col(static_cast<Eigen::Index>(k++));
   return out;
 }
 

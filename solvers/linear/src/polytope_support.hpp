@@ -11,11 +11,13 @@ namespace intervote::linear::detail {
 
 // Row i of p's facets as a contiguous span (the matrix is row-major).
 inline std::span<const double> facet(const Polytope& p, std::size_t i) {
-  return {p.a.data() + i * static_cast<std::size_t>(p.a.cols()), static_cast<std::size_t>(p.a.cols())};
+  return {p.a.data() + i * static_cast<std::size_t>(p.a.cols()),
+          static_cast<std::size_t>(p.a.cols())};
 }
 
 // The union of two increasing component lists.
-std::vector<std::size_t> merge(const std::vector<std::size_t>& a, const std::vector<std::size_t>& b);
+std::vector<std::size_t> merge(const std::vector<std::size_t>& a,
+                               const std::vector<std::size_t>& b);
 // p's facets rewritten over `over` (a superset of p.over), zero columns where p has none.
 Matrix widen(const Polytope& p, const std::vector<std::size_t>& over);
 // Appends q's facets to p (p.over becomes the union).
