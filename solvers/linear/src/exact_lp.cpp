@@ -21,6 +21,15 @@ mpq_class to_mpq(const Exact& f) {
   return q;
 }
 
+// The solution's point, exactly.
+template <class Solution>
+std::vector<mpq_class> values(const Solution& s) {
+  std::vector<mpq_class> x;
+  for (auto it = s.variable_values_begin(); it != s.variable_values_end(); ++it)
+    x.push_back(to_mpq(it->numerator()) / to_mpq(it->denominator()));
+  return x;
+}
+
 }  // namespace
 
 void Program::row(std::span<const double> coefficients, double rhs, bool equal) {
@@ -55,11 +64,18 @@ std::optional<std::vector<mpq_class>> Program::nearest(std::span<const double> t
   }
   const auto s = CGAL::solve_quadratic_program(qp, Exact());
   if (s.is_infeasible()) return std::nullopt;
-  std::vector<mpq_class> x;
-  x.reserve(vars_);
-  for (auto it = s.variable_values_begin(); it != s.variable_values_end(); ++it)
-    x.push_back(to_mpq(it->numerator()) / to_mpq(it->denominator()));
-  return x;
+  return values(s);
+}
+
+std::optional<std::vector<mpq_class>> Program::solution(std::span<const double> c,
+                                                        bool maximise) const {
+  CGAL::Quadratic_program<double> lp(CGAL::SMALLER, true, 0, true, 0);
+  fill(lp);
+  for (std::size_t j = 0; j < c.size(); ++j)
+    if (c[j] != 0) lp.set_c(static_cast<int>(j), maximise ? -c[j] : c[j]);
+  const auto s = CGAL::solve_linear_program(lp, Exact());
+  if (s.is_infeasible()) return std::nullopt;
+  return values(s);
 }
 
 std::optional<mpq_class> Program::optimum(std::span<const double> c, bool maximise) const {

@@ -161,11 +161,53 @@ RegionPtr PolytopeRegion::forbid(const Box& r) const {
 
 namespace {
 
-// The double point nearest to x that p holds, from the exact projection: the rounded point, or
-// one of its neighbours a step of one ulp away on the coupled components.
+// p's Chebyshev centre in normalized coordinates (the centre of the largest ball inside it,
+// an exact linear program with the facets' norms as doubles), rounded: nullopt when that
+// point rounds out of p (a part thinner than rounding).
+std::optional<Point> centre_of(const Domain& d, const Polytope& p) {
+  const std::size_t m = p.over.size();
+  Program lp(m + 1);  // x, then the radius r
+  std::vector<double> row(m + 1, 0.0);
+  for (std::size_t j = 0; j < m; ++j) {
+    const Interval& v = p.box[p.over[j]];
+    const double w = d[p.over[j]].width();
+    lp.bound(j, v.lo, v.hi);
+    std::fill(row.begin(), row.end(), 0.0);
+    row[j] = 1;
+    row[m] = w;
+    lp.row(row, v.hi);  // x_j + w r <= hi
+    row[j] = -1;
+    lp.row(row, -v.lo);  // lo <= x_j - w r
+  }
+  lp.bound(m, 0, 1);
+  for (std::size_t i = 0; i < p.facets(); ++i) {
+    const auto a = facet(p, i);
+    double norm = 0;
+    for (std::size_t j = 0; j < m; ++j) {
+      row[j] = a[j];
+      const double t = a[j] * d[p.over[j]].width();
+      norm += t * t;
+    }
+    row[m] = std::sqrt(norm);
+    lp.row(row, p.b(static_cast<Eigen::Index>(i)));
+  }
+  std::vector<double> c(m + 1, 0.0);
+  c[m] = 1;
+  const auto x = lp.solution(c, true);
+  if (!x) return std::nullopt;
+  Point y = midpoint(d, p.box);
+  for (std::size_t j = 0; j < m; ++j)
+    y[p.over[j]] = wrap(d[p.over[j]], (*x)[j].get_d());
+  if (!linear::contains(d, p, y)) return std::nullopt;
+  return y;
+}
+
+// The point of p nearest to x among doubles, from the exact projection: rounded, or one of its
+// neighbours an ulp away on the coupled components, or else the held point nearest to it on
+// the segment to p's centre (bisection).
 std::optional<Point> nearest_in(const Domain& d, const Polytope& p, const Point& x) {
   if (p.is_box()) return intervote::nearest(d, p.box, x);
-  Point base = intervote::nearest(d, p.box, x);  // the free components
+  const Point base = intervote::nearest(d, p.box, x);  // the free components
   const std::size_t m = p.over.size();
   std::vector<double> weight(m);
   for (std::size_t j = 0; j < m; ++j) {
@@ -176,45 +218,69 @@ std::optional<Point> nearest_in(const Domain& d, const Polytope& p, const Point&
   std::vector<std::size_t> circ;
   for (std::size_t j = 0; j < m; ++j)
     if (d[p.over[j]].circular) circ.push_back(j);
-  std::optional<Point> best;
-  double best_distance = 0;
-  std::size_t readings = 1;
+  std::size_t readings = 1, steps = 1;
   for (std::size_t k = 0; k < circ.size(); ++k)
     readings *= 3;
+  for (std::size_t j = 0; j < m; ++j)
+    steps *= 3;
+  std::optional<Point> best, centre;
+  double best_distance = 0;
+  auto consider = [&](const Point& y) {
+    const double dist = normalized_distance(d, x, y);
+    if (!best || dist < best_distance) {
+      best = y;
+      best_distance = dist;
+    }
+  };
   const Program lp = program(p);
   for (std::size_t code = 0; code < readings; ++code) {
     std::vector<double> target = restrict_to(p, x);
     std::size_t c = code;
     for (std::size_t k : circ) {
-      const double shift = static_cast<double>(static_cast<int>(c % 3) - 1) * d[p.over[k]].width();
-      target[k] += shift;
+      target[k] += static_cast<double>(static_cast<int>(c % 3) - 1) * d[p.over[k]].width();
       c /= 3;
     }
     const auto exact = lp.nearest(target, weight);
     if (!exact) return std::nullopt;
-    std::vector<double> rounded(m);
+    Point rounded = base;
     for (std::size_t j = 0; j < m; ++j)
-      rounded[j] = (*exact)[j].get_d();
-    std::size_t tries = 1;
-    for (std::size_t j = 0; j < m; ++j)
-      tries *= 3;
-    for (std::size_t t = 0; t < tries; ++t) {
-      Point y = base;
+      rounded[p.over[j]] = (*exact)[j].get_d();
+    bool found = false;
+    for (std::size_t t = 0; t < steps; ++t) {
+      Point y = rounded;
       std::size_t u = t;
-      for (std::size_t j = 0; j < m; ++j) {
-        double v = rounded[j];
+      for (std::size_t j = 0; j < m; ++j, u /= 3) {
+        double& v = y[p.over[j]];
         if (u % 3 == 1) v = std::nextafter(v, -INFINITY);
         if (u % 3 == 2) v = std::nextafter(v, INFINITY);
-        u /= 3;
-        y[p.over[j]] = wrap(d[p.over[j]], v);
+        v = wrap(d[p.over[j]], v);
       }
       if (!linear::contains(d, p, y)) continue;
-      const double dist = normalized_distance(d, x, y);
-      if (!best || dist < best_distance) {
-        best = y;
-        best_distance = dist;
-      }
+      consider(y);
+      found = true;
     }
+    if (found) continue;
+    if (!centre) centre = centre_of(d, p);
+    if (!centre) continue;
+    // Bisect the segment from the rounded projection (out) to the centre (in), along the
+    // band coordinates the projection was computed in.
+    double out = 0, in = 1;
+    auto at = [&](double t) {
+      Point y = rounded;
+      for (std::size_t j = 0; j < m; ++j) {
+        const std::size_t i = p.over[j];
+        double a = rounded[i], b = (*centre)[i];
+        if (d[i].circular && std::fabs(b - a) > d[i].width() / 2)
+          b += a > b ? d[i].width() : -d[i].width();
+        y[i] = wrap(d[i], a + (b - a) * t);
+      }
+      return y;
+    };
+    for (int k = 0; k < 60; ++k) {
+      const double mid = (out + in) / 2;
+      (linear::contains(d, p, at(mid)) ? in : out) = mid;
+    }
+    consider(at(in));
   }
   return best;
 }
