@@ -27,6 +27,14 @@ if(TARGET intervote_cgal AND TARGET intervote_nlopt)
                         intervote_warnings)
 endif()
 
+# Linear restrictions (intervote::linear) against their box and polygon twins (docs/benchmarks.md).
+if(TARGET intervote_cgal AND TARGET intervote_linear)
+  add_executable(intervote_bench_linear linear_benchmark.cpp)
+  target_link_libraries(intervote_bench_linear PRIVATE intervote::core intervote::io intervote::cgal
+                        intervote::linear benchmark::benchmark benchmark::benchmark_main
+                        intervote_warnings)
+endif()
+
 # The recorded paper workload (benchmarks/data/paper-workload.json): its recorder, and the
 # benchmark that replays it per method, per stage, against the measure matrix
 # (docs/benchmarks.md).

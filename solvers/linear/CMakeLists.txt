@@ -6,6 +6,7 @@ find_package(CGAL REQUIRED)
 add_library(intervote_linear
   src/exact_lp.cpp
   src/linear_restriction.cpp
+  src/polygon2.cpp
   src/polytope.cpp
   src/polytope_region.cpp
   src/polytope_support.cpp

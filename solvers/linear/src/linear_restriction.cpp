@@ -97,8 +97,7 @@ LinearRestriction::LinearRestriction(std::shared_ptr<const Domain> domain,
       set_.a(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = rows[i][over[j]];
     set_.b(static_cast<Eigen::Index>(i)) = bounds[i];
   }
-  if (!box_ && !empty_)
-    empty_ = !simplify(d, set_) || !(set_.facets() <= 1 || program(set_).feasible());
+  if (!box_ && !empty_) empty_ = !simplify(d, set_) || linear::empty(d, set_);
 }
 
 RegionPtr LinearRestriction::apply(const RegionPtr& region) const {

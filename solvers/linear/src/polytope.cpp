@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
+#include "polygon2.hpp"
 #include "polytope_support.hpp"
 
 namespace intervote::linear {
@@ -14,7 +16,9 @@ namespace {
 // Whether simplify left facets that only a linear program can decide (two or more: one facet
 // that does not exclude the box leaves some of it).
 bool feasible_after_simplify(const Polytope& p) {
-  return p.facets() <= 1 || program(p).feasible();
+  if (p.facets() <= 1) return true;
+  if (p.over.size() <= 2) return !Polygon2(p).empty();
+  return program(p).feasible();
 }
 
 std::vector<double> unit(std::size_t n, std::size_t j) {
@@ -57,6 +61,12 @@ bool beyond(const Polytope& p, std::size_t c, double value, bool above) {
     const Interval& v = p.box[c];
     return above ? v.hi > value : v.lo < value;
   }
+  if (p.over.size() <= 2) {
+    // Strictly beyond `value` somewhere: some vertex lies beyond the line x_c = value.
+    double a[2] = {0, 0};
+    a[j] = above ? 1 : -1;
+    return Polygon2(p).beyond({a[0], a[1], above ? value : -value});
+  }
   const auto opt = program(p).optimum(unit(p.over.size(), j), above);
   if (!opt) return false;
   return above ? cmp(*opt, mpq_class(value)) > 0 : cmp(*opt, mpq_class(value)) < 0;
@@ -80,9 +90,18 @@ void peel_facets(const Domain& d, const Polytope& p, const Polytope& q, Polytope
     for (std::size_t j = 0; j < over.size(); ++j)
       c[j] = qa(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
     const double b = q.b(static_cast<Eigen::Index>(i));
-    const auto opt = program(inside).optimum(c, true);
-    if (!opt) return;                            // nothing of p is left inside q's facets so far
-    if (cmp(*opt, mpq_class(b)) <= 0) continue;  // p lies inside facet i: nothing outside it
+    // Whether some point of `inside` lies strictly outside facet i (else nothing is cut).
+    bool cut = false;
+    if (over.size() <= 2) {
+      const Polygon2 poly(inside);
+      if (poly.empty()) return;  // nothing of p is left inside q's facets so far
+      cut = poly.beyond({c[0], over.size() == 2 ? c[1] : 0.0, b});
+    } else {
+      const auto opt = program(inside).optimum(c, true);
+      if (!opt) return;
+      cut = cmp(*opt, mpq_class(b)) > 0;
+    }
+    if (!cut) continue;  // p lies inside facet i: nothing outside it
     Polytope piece = inside;
     std::vector<double> minus(c.size());
     for (std::size_t j = 0; j < c.size(); ++j)
@@ -206,6 +225,43 @@ void intersect_from(const Domain& d, const Polytope& p, const Polytope& q,
   }
 }
 
+// For a seam combination of touch(): true or false when the faces' bounds decide, nullopt for
+// a near tie.
+std::optional<bool> seam_touch(const Domain& d, const Polytope& a, const Polytope& b,
+                               const std::vector<std::size_t>& over, std::size_t combo,
+                               const std::vector<std::size_t>& circ) {
+  Polytope fa = a, fb = b;
+  fa.a = widen(a, over);
+  fa.over = over;
+  fb.a = widen(b, over);
+  fb.over = over;
+  std::size_t code = combo;
+  for (std::size_t k = 0; k < circ.size(); ++k, code /= 3) {
+    const std::size_t how = code % 3, c = over[circ[k]];
+    if (how == 0) continue;
+    const double xa = how == 1 ? d[c].max : d[c].min, xb = how == 1 ? d[c].min : d[c].max;
+    fa.box[c] = {xa, xa};
+    fb.box[c] = {xb, xb};
+  }
+  const Polygon2 pa(fa), pb(fb);
+  if (pa.empty() || pb.empty()) return false;
+  // Components read the same on both sides must overlap.
+  code = combo;
+  std::vector<std::size_t> how(over.size(), 0);
+  for (std::size_t k = 0; k < circ.size(); ++k, code /= 3)
+    how[circ[k]] = code % 3;
+  for (std::size_t j = 0; j < over.size(); ++j) {
+    if (how[j] != 0) continue;
+    const Interval u = pa.bounds(static_cast<int>(j)), v = pb.bounds(static_cast<int>(j));
+    if (u.hi < v.lo || v.hi < u.lo) return false;
+    auto two_up = [](double x) { return std::nextafter(std::nextafter(x, INFINITY), INFINITY); };
+    const bool clear = two_up(v.lo) <= u.hi && two_up(u.lo) <= v.hi;
+    const bool exact_tie = (u.hi == v.lo && u.hi == u.lo) || (v.hi == u.lo && v.hi == v.lo);
+    if (!clear && !exact_tie) return std::nullopt;
+  }
+  return true;
+}
+
 }  // namespace
 
 Polytope from_box(const Box& b) {
@@ -223,7 +279,12 @@ bool empty(const Domain& d, const Polytope& p) {
 
 Box hull(const Domain& d, const Polytope& p) {
   Box out = p.box;
-  if (p.facets() > 0) {
+  if (p.facets() > 0 && p.over.size() <= 2) {
+    const Polygon2 poly(p);
+    if (!poly.empty())
+      for (int k = 0; k < static_cast<int>(p.over.size()); ++k)
+        out[p.over[static_cast<std::size_t>(k)]] = poly.bounds(k);
+  } else if (p.facets() > 0) {
     const Program lp = program(p);
     for (std::size_t j = 0; j < p.over.size(); ++j) {
       const auto c = unit(p.over.size(), j);
@@ -281,6 +342,24 @@ bool touch(const Domain& d, const Polytope& p, const Polytope& q) {
     for (const Polytope& b : qs) {
       const Matrix wa = widen(a, over), wb = widen(b, over);
       for (std::size_t combo = 0; combo < combos; ++combo) {
+        if (combo == 0 && m == 2) {
+          // The same reading on both: a's polygon clipped by b's box and facets.
+          Polytope both = a;
+          both.a = wa;
+          both.over = over;
+          for (std::size_t j = 0; j < m; ++j) {
+            const Interval u = a.box[over[j]], v = b.box[over[j]];
+            both.box[over[j]] = {std::max(u.lo, v.lo), std::min(u.hi, v.hi)};
+          }
+          if (both.box[over[0]].lo > both.box[over[0]].hi ||
+              both.box[over[1]].lo > both.box[over[1]].hi)
+            continue;
+          Polygon2 poly(both);
+          for (Eigen::Index i = 0; i < wb.rows() && !poly.empty(); ++i)
+            poly.clip({wb(i, 0), wb(i, 1), b.b(i)});
+          if (!poly.empty()) return true;
+          continue;
+        }
         // Variables: x (a's point) then y (b's point), the same point of the domain.
         Program lp(2 * m);
         bool possible = true;
@@ -313,6 +392,14 @@ bool touch(const Domain& d, const Polytope& p, const Polytope& q) {
           lp.bound(m + j, xb, xb);
         }
         if (!possible) continue;
+        if (m <= 2) {
+          // Across the seam in the plane: the faces of a and b on it, compared by their
+          // tight bounds on the other component; a near tie goes to the linear program.
+          if (const auto t = seam_touch(d, a, b, over, combo, circ)) {
+            if (*t) return true;
+            continue;
+          }
+        }
         for (Eigen::Index i = 0; i < wa.rows(); ++i) {
           std::fill(row.begin(), row.end(), 0.0);
           for (std::size_t j = 0; j < m; ++j)
@@ -430,6 +517,11 @@ double volume(const Domain& d, const Polytope& p) {
     if (!std::binary_search(p.over.begin(), p.over.end(), c)) v *= width(d[c], p.box[c]);
   const std::size_t n = p.over.size();
   if (n == 0 || v == 0) return v;
+  if (n == 2) return v * detail::Polygon2(p).area();
+  if (n == 1) {
+    const Interval b = detail::Polygon2(p).bounds(0);
+    return v * (b.hi - b.lo);
+  }
   // The coupled components: box bounds and facets, about the box's centre.
   std::vector<double> centre(n);
   for (std::size_t j = 0; j < n; ++j) {

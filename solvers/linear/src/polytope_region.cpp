@@ -8,6 +8,7 @@
 #include "intervote/region/connected.hpp"
 #include "intervote/restriction/restriction.hpp"
 
+#include "polygon2.hpp"
 #include "polytope_support.hpp"
 
 namespace intervote::linear {
@@ -17,14 +18,42 @@ using namespace detail;
 PolytopeRegion::PolytopeRegion(std::shared_ptr<const Domain> domain, std::vector<Polytope> parts)
     : Region(std::move(domain)), parts_(std::move(parts)) {}
 
-RegionPtr PolytopeRegion::make(std::shared_ptr<const Domain> domain, std::vector<Polytope> parts) {
+PolytopeRegion::PolytopeRegion(std::shared_ptr<const Domain> domain, std::vector<Polytope> parts,
+                               std::vector<Box> part_hulls)
+    : Region(std::move(domain)), parts_(std::move(parts)) {
+  if (part_hulls.size() == parts_.size()) {
+    std::call_once(hull_once_, [&] {
+      part_hulls_ = std::move(part_hulls);
+      hull_ = intervote::hull(this->domain(), std::span<const Box>(part_hulls_));
+    });
+  }
+}
+
+RegionPtr PolytopeRegion::make(std::shared_ptr<const Domain> domain, std::vector<Polytope> parts,
+                               std::vector<Box> part_hulls) {
   const bool boxes =
       std::all_of(parts.begin(), parts.end(), [](const Polytope& p) { return p.is_box(); });
-  if (!boxes) return std::make_shared<PolytopeRegion>(std::move(domain), std::move(parts));
+  if (!boxes)
+    return std::make_shared<PolytopeRegion>(std::move(domain), std::move(parts),
+                                            std::move(part_hulls));
   BoxList out;
   for (const Polytope& p : parts)
     out.push_back(linear::hull(*domain, p));  // the box itself, in the core's stored form
   return std::make_shared<BoxRegion>(std::move(domain), std::move(out));
+}
+
+void PolytopeRegion::compute_hulls() const {
+  std::call_once(hull_once_, [&] {
+    part_hulls_.reserve(parts_.size());
+    for (const Polytope& p : parts_)
+      part_hulls_.push_back(linear::hull(domain(), p));
+    hull_ = intervote::hull(domain(), std::span<const Box>(part_hulls_));
+  });
+}
+
+const std::vector<Box>& PolytopeRegion::part_hulls() const {
+  compute_hulls();
+  return part_hulls_;
 }
 
 std::vector<Polytope> PolytopeRegion::parts_of(std::span<const Box> boxes) {
@@ -52,13 +81,7 @@ RegionPtr PolytopeRegion::forbid_set(const std::shared_ptr<const Domain>& domain
 }
 
 Box PolytopeRegion::hull() const {
-  std::call_once(hull_once_, [&] {
-    std::vector<Box> hulls;
-    hulls.reserve(parts_.size());
-    for (const Polytope& p : parts_)
-      hulls.push_back(linear::hull(domain(), p));
-    hull_ = intervote::hull(domain(), std::span<const Box>(hulls));
-  });
+  compute_hulls();
   return hull_;
 }
 
@@ -76,9 +99,7 @@ double PolytopeRegion::measure() const {
 
 RegionList PolytopeRegion::pieces() const {
   if (parts_.size() == 1) return cells();
-  std::vector<Box> hulls;
-  for (const Polytope& p : parts_)
-    hulls.push_back(linear::hull(domain(), p));
+  const std::vector<Box>& hulls = part_hulls();
   // Closed parts that share a point are one piece: hulls first, an exact program after.
   const auto groups = connected_groups(parts_.size(), [&](std::size_t i, std::size_t j) {
     return intersects(domain(), hulls[i], hulls[j]) && touch(domain(), parts_[i], parts_[j]);
@@ -88,9 +109,12 @@ RegionList PolytopeRegion::pieces() const {
   RegionList out;
   for (const auto& g : groups) {
     std::vector<Polytope> ps;
-    for (std::size_t i : g)
+    std::vector<Box> hs;
+    for (std::size_t i : g) {
       ps.push_back(parts_[i]);
-    out.push_back(make(domain_ptr(), std::move(ps)));
+      hs.push_back(hulls[i]);
+    }
+    out.push_back(make(domain_ptr(), std::move(ps), std::move(hs)));
   }
   std::stable_sort(out.begin(), out.end(), [](const RegionPtr& a, const RegionPtr& b) {
     return canonical_less(a->hull(), b->hull());
@@ -102,8 +126,9 @@ RegionList PolytopeRegion::cells() const {
   if (parts_.size() == 1)
     if (RegionPtr self = shared_self()) return {self};
   RegionList out;
-  for (const Polytope& p : parts_)
-    out.push_back(make(domain_ptr(), {p}));
+  const std::vector<Box>& hulls = part_hulls();
+  for (std::size_t i = 0; i < parts_.size(); ++i)
+    out.push_back(make(domain_ptr(), {parts_[i]}, {hulls[i]}));
   return out;
 }
 
@@ -161,50 +186,103 @@ RegionPtr PolytopeRegion::forbid(const Box& r) const {
 
 namespace {
 
-// p's Chebyshev centre in normalized coordinates (the centre of the largest ball inside it,
-// an exact linear program with the facets' norms as doubles), rounded: nullopt when that
-// point rounds out of p (a part thinner than rounding).
+// A double point inside p near its centre, nullopt when that point rounds out of p (a part
+// thinner than rounding). Over one or two coupled components the mean of its polygon's
+// vertices; otherwise its Chebyshev centre in normalized coordinates (the centre of the
+// largest ball inside it: an exact linear program with the facets' norms as doubles).
 std::optional<Point> centre_of(const Domain& d, const Polytope& p) {
   const std::size_t m = p.over.size();
-  Program lp(m + 1);  // x, then the radius r
-  std::vector<double> row(m + 1, 0.0);
-  for (std::size_t j = 0; j < m; ++j) {
-    const Interval& v = p.box[p.over[j]];
-    const double w = d[p.over[j]].width();
-    lp.bound(j, v.lo, v.hi);
-    std::fill(row.begin(), row.end(), 0.0);
-    row[j] = 1;
-    row[m] = w;
-    lp.row(row, v.hi);  // x_j + w r <= hi
-    row[j] = -1;
-    lp.row(row, -v.lo);  // lo <= x_j - w r
-  }
-  lp.bound(m, 0, 1);
-  for (std::size_t i = 0; i < p.facets(); ++i) {
-    const auto a = facet(p, i);
-    double norm = 0;
-    for (std::size_t j = 0; j < m; ++j) {
-      row[j] = a[j];
-      const double t = a[j] * d[p.over[j]].width();
-      norm += t * t;
-    }
-    row[m] = std::sqrt(norm);
-    lp.row(row, p.b(static_cast<Eigen::Index>(i)));
-  }
-  std::vector<double> c(m + 1, 0.0);
-  c[m] = 1;
-  const auto x = lp.solution(c, true);
-  if (!x) return std::nullopt;
   Point y = midpoint(d, p.box);
-  for (std::size_t j = 0; j < m; ++j)
-    y[p.over[j]] = wrap(d[p.over[j]], (*x)[j].get_d());
+  if (m <= 2) {
+    boost::container::small_vector<std::pair<double, double>, 8> v;
+    Polygon2(p).approximate(v);
+    if (v.empty()) return std::nullopt;
+    double sx = 0, sy = 0;
+    for (const auto& [vx, vy] : v) {
+      sx += vx;
+      sy += vy;
+    }
+    y[p.over[0]] = wrap(d[p.over[0]], sx / static_cast<double>(v.size()));
+    if (m == 2) y[p.over[1]] = wrap(d[p.over[1]], sy / static_cast<double>(v.size()));
+  } else {
+    Program lp(m + 1);  // x, then the radius r
+    std::vector<double> row(m + 1, 0.0);
+    for (std::size_t j = 0; j < m; ++j) {
+      const Interval& v = p.box[p.over[j]];
+      const double w = d[p.over[j]].width();
+      lp.bound(j, v.lo, v.hi);
+      std::fill(row.begin(), row.end(), 0.0);
+      row[j] = 1;
+      row[m] = w;
+      lp.row(row, v.hi);  // x_j + w r <= hi
+      row[j] = -1;
+      lp.row(row, -v.lo);  // lo <= x_j - w r
+    }
+    lp.bound(m, 0, 1);
+    for (std::size_t i = 0; i < p.facets(); ++i) {
+      const auto a = facet(p, i);
+      double norm = 0;
+      for (std::size_t j = 0; j < m; ++j) {
+        row[j] = a[j];
+        const double t = a[j] * d[p.over[j]].width();
+        norm += t * t;
+      }
+      row[m] = std::sqrt(norm);
+      lp.row(row, p.b(static_cast<Eigen::Index>(i)));
+    }
+    std::vector<double> c(m + 1, 0.0);
+    c[m] = 1;
+    const auto x = lp.solution(c, true);
+    if (!x) return std::nullopt;
+    for (std::size_t j = 0; j < m; ++j)
+      y[p.over[j]] = wrap(d[p.over[j]], (*x)[j].get_d());
+  }
   if (!linear::contains(d, p, y)) return std::nullopt;
   return y;
 }
 
-// The point of p nearest to x among doubles, from the exact projection: rounded, or one of its
-// neighbours an ulp away on the coupled components, or else the held point nearest to it on
-// the segment to p's centre (bisection).
+// The projection of `target` (values on p's coupled components, band readings) onto the
+// polygon of a part over one or two of them, in normalized coordinates, in double precision.
+std::vector<double> project_planar(const Domain& d, const Polytope& p,
+                                   const std::vector<double>& target) {
+  const std::size_t m = p.over.size();
+  const double sx = 1 / d[p.over[0]].width(), sy = m == 2 ? 1 / d[p.over[1]].width() : 1.0;
+  const double tx = target[0], ty = m == 2 ? target[1] : 0.0;
+  boost::container::small_vector<std::pair<double, double>, 8> v;
+  Polygon2(p).approximate(v);
+  // Inside (the polygon is convex, counter-clockwise): the target itself.
+  bool inside = v.size() >= 3;
+  for (std::size_t k = 0; k < v.size() && inside; ++k) {
+    const auto& a = v[k];
+    const auto& b = v[(k + 1) % v.size()];
+    inside = (b.first - a.first) * (ty - a.second) - (b.second - a.second) * (tx - a.first) >= 0;
+  }
+  if (inside) return target;
+  double best = INFINITY, bx = v.empty() ? tx : v[0].first, by = v.empty() ? ty : v[0].second;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const auto& a = v[k];
+    const auto& b = v[(k + 1) % v.size()];
+    const double ex = (b.first - a.first) * sx, ey = (b.second - a.second) * sy;
+    const double wx = (tx - a.first) * sx, wy = (ty - a.second) * sy;
+    const double len = ex * ex + ey * ey;
+    const double u = len > 0 ? std::clamp((wx * ex + wy * ey) / len, 0.0, 1.0) : 0.0;
+    const double px = a.first + u * (b.first - a.first), py = a.second + u * (b.second - a.second);
+    const double dx = (px - tx) * sx, dy = (py - ty) * sy, dist = dx * dx + dy * dy;
+    if (dist < best) {
+      best = dist;
+      bx = px;
+      by = py;
+    }
+  }
+  std::vector<double> out{bx};
+  if (m == 2) out.push_back(by);
+  return out;
+}
+
+// The point of p nearest to x among doubles: the projection (exact, a quadratic program, over
+// three or more coupled components; in double precision onto the exact polygon over one or
+// two), rounded, or one of its neighbours an ulp away on the coupled components, or else the
+// held point nearest to it on the segment to p's centre (bisection).
 std::optional<Point> nearest_in(const Domain& d, const Polytope& p, const Point& x) {
   if (p.is_box()) return intervote::nearest(d, p.box, x);
   const Point base = intervote::nearest(d, p.box, x);  // the free components
@@ -232,7 +310,7 @@ std::optional<Point> nearest_in(const Domain& d, const Polytope& p, const Point&
       best_distance = dist;
     }
   };
-  const Program lp = program(p);
+  const std::optional<Program> lp = m > 2 ? std::optional<Program>(program(p)) : std::nullopt;
   for (std::size_t code = 0; code < readings; ++code) {
     std::vector<double> target = restrict_to(p, x);
     std::size_t c = code;
@@ -240,11 +318,17 @@ std::optional<Point> nearest_in(const Domain& d, const Polytope& p, const Point&
       target[k] += static_cast<double>(static_cast<int>(c % 3) - 1) * d[p.over[k]].width();
       c /= 3;
     }
-    const auto exact = lp.nearest(target, weight);
-    if (!exact) return std::nullopt;
     Point rounded = base;
-    for (std::size_t j = 0; j < m; ++j)
-      rounded[p.over[j]] = (*exact)[j].get_d();
+    if (lp) {
+      const auto exact = lp->nearest(target, weight);
+      if (!exact) return std::nullopt;
+      for (std::size_t j = 0; j < m; ++j)
+        rounded[p.over[j]] = (*exact)[j].get_d();
+    } else {
+      const std::vector<double> y = project_planar(d, p, target);
+      for (std::size_t j = 0; j < m; ++j)
+        rounded[p.over[j]] = y[j];
+    }
     bool found = false;
     for (std::size_t t = 0; t < steps; ++t) {
       Point y = rounded;
@@ -258,6 +342,7 @@ std::optional<Point> nearest_in(const Domain& d, const Polytope& p, const Point&
       if (!linear::contains(d, p, y)) continue;
       consider(y);
       found = true;
+      if (t == 0) break;  // the rounded point itself: its neighbours are no nearer
     }
     if (found) continue;
     if (!centre) centre = centre_of(d, p);
@@ -320,7 +405,7 @@ std::optional<Point> PolytopeRegion::sample(Rng& rng) const {
     }
   }
   const Polytope& p = parts_[pick];
-  const Box h = linear::hull(domain(), p);
+  const Box h = part_hulls()[pick];
   const BoxRegion box(domain_ptr(), h);
   for (int attempt = 0; attempt < 256; ++attempt) {
     auto x = box.sample(rng);

@@ -18,12 +18,18 @@ namespace intervote::linear {
 class PolytopeRegion final : public Region {
  public:
   PolytopeRegion(std::shared_ptr<const Domain> domain, std::vector<Polytope> parts);
+  // With the parts' hulls already known (hull(domain, parts[i]) each).
+  PolytopeRegion(std::shared_ptr<const Domain> domain, std::vector<Polytope> parts,
+                 std::vector<Box> part_hulls);
   // The region of these parts: a BoxRegion when none has a facet (so the box path takes over).
-  static RegionPtr make(std::shared_ptr<const Domain> domain, std::vector<Polytope> parts);
+  static RegionPtr make(std::shared_ptr<const Domain> domain, std::vector<Polytope> parts,
+                        std::vector<Box> part_hulls = {});
   // A union of boxes as polytopes.
   static std::vector<Polytope> parts_of(std::span<const Box> boxes);
 
   const std::vector<Polytope>& parts() const { return parts_; }
+  // The tight hull of each part, computed once.
+  const std::vector<Box>& part_hulls() const;
 
   // cl(region ∩ F) for a convex F, and cl(region \ R) for a convex R: what a linear
   // restriction computes. `parts` are the region's parts (a BoxRegion's boxes as polytopes).
@@ -53,7 +59,10 @@ class PolytopeRegion final : public Region {
 
  private:
   std::vector<Polytope> parts_;
+  void compute_hulls() const;
+
   mutable std::once_flag hull_once_;
+  mutable std::vector<Box> part_hulls_;
   mutable Box hull_;
 };
 
