@@ -1,5 +1,7 @@
 #include "exact_lp.hpp"
 
+#include "exact_sign.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -117,6 +119,21 @@ int affine_sign(std::span<const double> a, std::span<const double> x, double b) 
   const double err = static_cast<double>(a.size() + 2) * u * mag;
   if (std::isfinite(mag) && std::fabs(s) > err && mag > std::numeric_limits<double>::min() * 1e20)
     return s > 0 ? 1 : -1;
+  bool tame_all = tame(b);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    tame_all = tame_all && tame(a[i]) && tame(x[i]);
+  if (tame_all) {
+    // Each product exactly two doubles, the sum's sign exactly.
+    boost::container::small_vector<double, 17> t;
+    t.push_back(-b);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      double hi, lo;
+      two_product(a[i], x[i], hi, lo);
+      t.push_back(hi);
+      t.push_back(lo);
+    }
+    return sum_sign(std::span<const double>(t.data(), t.size()));
+  }
   mpq_class e(-b);
   for (std::size_t i = 0; i < a.size(); ++i)
     if (a[i] != 0) e += mpq_class(a[i]) * mpq_class(x[i]);

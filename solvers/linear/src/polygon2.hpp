@@ -20,8 +20,8 @@ struct Line {
 int side(const Line& l, const Line& i, const Line& j);
 
 // A polytope over one or two coupled components as its convex polygon (one component: a
-// segment of the plane of it and a phantom component pinned at 0): the box clipped by each facet in turn
-// (Sutherland-Hodgman), every vertex the intersection of two of the lines, so that each test
+// segment of the plane of it and a phantom component pinned at 0): the box clipped by each facet in
+// turn (Sutherland-Hodgman), every vertex the intersection of two of the lines, so that each test
 // is one exact sign. The polygon may be degenerate (a segment or a point, vertices repeated)
 // or empty. What emptiness, hulls, strict tests and areas of two-component polytopes use
 // instead of a linear program.
