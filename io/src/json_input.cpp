@@ -1,5 +1,6 @@
 #include "intervote/io/json_input.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <vector>
@@ -66,13 +67,23 @@ bool boolean(const nlohmann::json& j, const std::string& field) {
   return j.get<bool>();
 }
 
+namespace {
+// What was given instead of bounds, for the message: `the string "1"`, `an array of 3`, ...
+std::string given(const nlohmann::json& j) {
+  if (j.is_string())
+    return "the string " + j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  if (j.is_array()) return "an array of " + std::to_string(j.size());
+  return type_name(j);
+}
+}  // namespace
+
 Interval bounds(const nlohmann::json& j, const std::string& field) {
   if (j.is_number()) {
     const double v = number(j, field);
     return {v, v};
   }
   if (!j.is_array() || j.size() != 2)
-    throw InputError(field, "expected a number or a pair [lo, hi]");
+    throw InputError(field, "expected a number or an interval [lo, hi], got " + given(j));
   return {number(j[0], element(field, 0)), number(j[1], element(field, 1))};
 }
 
@@ -85,6 +96,9 @@ std::vector<std::pair<std::string, Interval>> named_bounds(const Domain& d, cons
     const std::string f = member(field, key);
     d.index(key, f);  // unknown component: an error naming it
     if (allow_any && value.is_string() && value.get<std::string>() == "any") continue;
+    if (allow_any && !value.is_number() && !(value.is_array() && value.size() == 2))
+      throw InputError(f,
+                       "expected a number, an interval [lo, hi] or \"any\", got " + given(value));
     out.emplace_back(key, bounds(value, f));
   }
   return out;
@@ -162,15 +176,49 @@ class Checker final : public nlohmann::json_sax<nlohmann::json> {
 };
 }  // namespace
 
+namespace {
+// "at line L, column C" of the 1-based byte offset `byte` (where the parser stopped); "at column
+// C" in a text of one line (a line of `decide --jsonl`, whose line number is the stream's).
+std::string position(std::string_view text, std::size_t byte) {
+  const std::size_t before = std::min(byte > 0 ? byte - 1 : 0, text.size());
+  std::size_t line = 1, start = 0;
+  for (std::size_t i = 0; i < before; ++i)
+    if (text[i] == '\n') ++line, start = i + 1;
+  const std::string column = "column " + std::to_string(before - start + 1);
+  if (text.find('\n') == std::string_view::npos) return "at " + column;
+  return "at line " + std::to_string(line) + ", " + column;
+}
+
+// The parser's message without its internals: "[json.exception.parse_error.101] parse error at
+// line 1, column 13: syntax error while parsing value - unexpected end of input; expected '['"
+// becomes "unexpected end of input; expected '['". The "last read" token goes too: the position
+// says where, and the token may hold the bytes that were not text.
+std::string reason(const nlohmann::json::exception& e) {
+  std::string what = e.what();
+  if (what.starts_with("[json.exception.")) what.erase(0, what.find("] ") + 2);
+  if (what.starts_with("parse error")) what.erase(0, what.find(": ") + 2);
+  if (what.starts_with("syntax error while parsing ")) what.erase(0, what.find(" - ") + 3);
+  std::string out;
+  for (std::size_t at = 0; at <= what.size();) {
+    std::size_t end = what.find("; ", at);
+    if (end == std::string::npos) end = what.size();
+    const std::string part = what.substr(at, end - at);
+    if (!part.starts_with("last read:")) out += (out.empty() ? "" : "; ") + part;
+    at = end + 2;
+  }
+  return out;
+}
+}  // namespace
+
 nlohmann::json parse(std::string_view text, const std::string& field) {
   Checker checker(field);
   try {
     nlohmann::json::sax_parse(text.begin(), text.end(), &checker);  // syntax errors: below
     return nlohmann::json::parse(text.begin(), text.end());
   } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(field, std::string("malformed JSON: ") + e.what());
+    throw InputError(field, "malformed JSON " + position(text, e.byte) + ": " + reason(e));
   } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
-    throw InputError(field, std::string("unreadable JSON: ") + e.what());
+    throw InputError(field, "unreadable JSON: " + reason(e));
   }
 }
 

@@ -47,7 +47,8 @@ Point read_current(const Domain& d, const json& j, const std::string& field) {
     p[i] = json_in::number(value, f);
     seen[i] = true;
     if (p[i] < d[i].min || p[i] > d[i].max)
-      throw InputError(f, "outside the domain of '" + d[i].name + "'");
+      throw InputError(f, "outside the domain [" + json_number(d[i].min).dump() + ", " +
+                              json_number(d[i].max).dump() + "] of '" + d[i].name + "'");
     p[i] = wrap(d[i], p[i]);
   }
   for (std::size_t i = 0; i < d.size(); ++i)
@@ -259,7 +260,9 @@ ordered_json to_json(const Scenario& s, const Decision& dec) {
   for (double v : dec.scores)
     scores.push_back(json_number(v));
   out["scores"] = std::move(scores);
-  out["winner"] = dec.winner ? ordered_json(*dec.winner) : ordered_json(nullptr);
+  // The winner is an agenda entry: a baseline has neither (its action says whether it locked).
+  if (!s.options.baseline)
+    out["winner"] = dec.winner ? ordered_json(*dec.winner) : ordered_json(nullptr);
   if (dec.action) {
     ordered_json action = ordered_json::object();
     for (std::size_t c = 0; c < d.size(); ++c)

@@ -23,6 +23,7 @@
 #include "intervote/sim/config.hpp"
 #include "intervote/sim/episode.hpp"
 #include "intervote/sim/method.hpp"
+#include "options.hpp"
 
 namespace intervote::cli {
 
@@ -40,6 +41,9 @@ struct ExperimentArgs {
   bool trace = false;
   bool runs_given = false, seed_given = false;  // on the command line (it wins over the config)
 };
+
+// Most runs per method and rate, on the command line as in the configuration.
+constexpr std::uint64_t kMaxRuns = 1'000'000'000;
 
 // A whole number in [lo, hi] from the configuration.
 std::uint64_t whole(const nlohmann::json& j, const std::string& field, double lo, double hi) {
@@ -123,7 +127,7 @@ int run(const ExperimentArgs& a) {
   }
   if (!a.rates.empty()) rates = parse_rates(a.rates);
   std::size_t runs = a.runs;
-  if (cfg.contains("runs") && !a.runs_given) runs = whole(cfg["runs"], "runs", 1, 1e9);
+  if (cfg.contains("runs") && !a.runs_given) runs = whole(cfg["runs"], "runs", 1, kMaxRuns);
   std::uint64_t seed = a.seed;
   if (cfg.contains("seed") && !a.seed_given)
     seed = whole(cfg["seed"], "seed", 0, 9007199254740992.0);
@@ -153,8 +157,9 @@ int run(const ExperimentArgs& a) {
   };
   const experiment::RunReport report =
       experiment::run_experiment(store, id, plan, episode, options);
-  std::cerr << "intervote: " << report.computed << " runs computed, " << report.already_stored
-            << " already stored, in " << report.seconds << " s; database " << a.db << '\n';
+  std::cerr << "intervote: " << count_of(report.computed, "run") << " computed, "
+            << report.already_stored << " already stored, in " << report.seconds << " s; database "
+            << a.db << '\n';
   std::cout << experiment::format_summary(experiment::summarize(store, id, chosen));
   return 0;
 }
@@ -172,8 +177,10 @@ Command add_experiment(CLI::App& app) {
                   "JSON configuration {\"sim\": {...}, \"methods\": [...], \"rates\": [...], "
                   "\"runs\": N, \"seed\": S} (docs/simulator.md); default the paper's setup");
   sub->add_option("--db", a->db, "SQLite database to write (created if missing)")->required();
-  CLI::Option* runs = sub->add_option("--runs", a->runs, "runs per method and rate (default 200)")
-                          ->check(CLI::PositiveNumber);
+  CLI::Option* runs =
+      sub->add_option("--runs", a->runs, "runs per method and rate, 1 to 1000000000 (default 200)")
+          ->check(whole_number(1, kMaxRuns))
+          ->type_name("N");
   std::string builtin;
   for (const std::string& n : sim::builtin_method_names())
     builtin += (builtin.empty() ? "" : ", ") + n;
@@ -181,9 +188,14 @@ Command add_experiment(CLI::App& app) {
                   "comma-separated method names: built-in (" + builtin +
                       ") or the configuration's; default the paper's six");
   sub->add_option("--rates", a->rates, "comma-separated change rates in % (default 5,10,15,20,25)");
-  CLI::Option* seed = sub->add_option("--seed", a->seed, "experiment seed (default 1)");
-  sub->add_option("--jobs", a->jobs, "worker threads (default 1; results do not depend on it)")
-      ->check(CLI::PositiveNumber);
+  CLI::Option* seed =
+      sub->add_option("--seed", a->seed, "experiment seed, a whole number >= 0 (default 1)")
+          ->check(whole_number(0))
+          ->type_name("S");
+  sub->add_option("--jobs", a->jobs,
+                  "worker threads, 1 or more (default 1; results do not depend on it)")
+      ->check(whole_number(1))
+      ->type_name("N");
   sub->add_option("--shard", a->shard,
                   "K/N: run only the K-th of N disjoint parts (merge them with `intervote merge`)");
   sub->add_flag("--trace", a->trace, "also store every step (the steps table)");
@@ -206,8 +218,9 @@ Command add_merge(CLI::App& app) {
   return {sub, [inputs, db] {
             std::vector<std::filesystem::path> in(inputs->begin(), inputs->end());
             const experiment::MergeReport r = experiment::merge(in, *db);
-            std::cerr << "intervote: " << r.runs_written << " runs written, " << r.runs_duplicate
-                      << " duplicates, " << r.experiments << " experiments\n";
+            std::cerr << "intervote: " << count_of(r.runs_written, "run") << " written, "
+                      << count_of(r.runs_duplicate, "duplicate") << ", "
+                      << count_of(r.experiments, "experiment") << '\n';
             return 0;
           }};
 }

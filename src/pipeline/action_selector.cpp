@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../geometry/format.hpp"
 #include "intervote/arbiter/arbiter.hpp"
 #include "intervote/error.hpp"
 #include "intervote/pipeline/decision_stages.hpp"
@@ -44,7 +45,9 @@ void check_input(const Domain& d, const std::vector<Behavior>& behaviors,
     for (std::size_t i = 0; i < d.size(); ++i) {
       const double x = (*current)[i];
       if (!std::isfinite(x) || x < d[i].min || x > d[i].max)
-        throw InputError("current." + d[i].name, "must be a finite value inside the domain");
+        throw InputError("current." + d[i].name, "must be a finite value inside the domain [" +
+                                                     format_number(d[i].min) + ", " +
+                                                     format_number(d[i].max) + "]");
     }
   }
   // Field names are built only on failure: this runs on every decision.
