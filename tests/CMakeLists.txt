@@ -14,6 +14,10 @@ function(intervote_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The interpreter scripts/setup provides matplotlib and jsonschema for: the plot and schema tests.
+set(INTERVOTE_PYTHON /usr/bin/python3 CACHE FILEPATH
+    "Python with matplotlib and jsonschema, for the plot and schema tests")
+
 add_subdirectory(unit)
 # Each suite follows what the build has (INTERVOTE_BUILD_SIM, _EXPERIMENT, _CLI).
 if(TARGET intervote)

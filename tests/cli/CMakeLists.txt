@@ -29,3 +29,20 @@ if(TARGET intervote_nlopt)
   target_compile_definitions(test_cli_robustness PRIVATE INTERVOTE_TEST_NLOPT)
 endif()
 add_dependencies(test_cli_robustness intervote)
+
+# The JSON Schemas of docs/ against the program: the examples validate, the registry's names and
+# each object's keys are the schema's, and cases the schema accepts or refuses the program does
+# too (schema_cases.json). Cases needing a solver the build lacks are left out.
+set(schema_without "")
+if(NOT TARGET intervote_cgal)
+  list(APPEND schema_without cgal)
+endif()
+if(NOT TARGET intervote_nlopt)
+  list(APPEND schema_without nlopt)
+endif()
+string(REPLACE ";" "," schema_without "${schema_without}")
+add_test(NAME schema_drift
+         COMMAND ${INTERVOTE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema_drift.py
+                 $<TARGET_FILE:intervote> ${PROJECT_SOURCE_DIR}/docs
+                 ${CMAKE_CURRENT_SOURCE_DIR}/schema_cases.json --without "${schema_without}")
+set_tests_properties(schema_drift PROPERTIES TIMEOUT 60)

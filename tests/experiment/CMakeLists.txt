@@ -12,8 +12,7 @@ experiment_test(test_experiment_runner runner_test.cpp)
 experiment_test(test_experiment_crash crash_test.cpp)
 experiment_test(test_experiment_merge_export merge_export_test.cpp)
 
-# The plot script, run by the interpreter scripts/setup provides matplotlib for.
-set(INTERVOTE_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib, for the plot test")
+# The plot script, run by INTERVOTE_PYTHON (tests/CMakeLists.txt).
 experiment_test(test_experiment_plot plot_test.cpp)
 target_compile_definitions(test_experiment_plot PRIVATE
   INTERVOTE_PYTHON="${INTERVOTE_PYTHON}"
