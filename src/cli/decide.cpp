@@ -44,7 +44,8 @@ Command add_decide(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "decide",
       "Run one decision (Algorithm 1) on a scenario and print it as JSON: agenda, ballots, "
-      "scores, winner, action, vetoes. See docs/scenario-format.md.");
+      "scores, winner, action, vetoes (--jsonl: one a line). See docs/scenario-format.md; the "
+      "format's JSON Schema is docs/scenario.schema.json.");
   sub->add_option("FILE", *file, "scenario JSON file, or - for standard input")->required();
   CLI::Option* pretty_opt = sub->add_flag("--pretty", *pretty, "indent the JSON output");
   CLI::Option* repeat_opt = sub->add_option(
