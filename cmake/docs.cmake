@@ -18,6 +18,7 @@ set(INTERVOTE_DOCS_DIRS
   ${PROJECT_SOURCE_DIR}/io/include
   ${PROJECT_SOURCE_DIR}/builtins/include
   ${PROJECT_SOURCE_DIR}/solvers/cgal/include
+  ${PROJECT_SOURCE_DIR}/solvers/linear/include
   ${PROJECT_SOURCE_DIR}/solvers/nlopt/include
   ${PROJECT_SOURCE_DIR}/sim/include
   ${PROJECT_SOURCE_DIR}/experiment/include)

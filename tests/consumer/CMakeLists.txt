@@ -10,7 +10,8 @@ option(EXPECT_CORE_ONLY "The installed intervote holds the core alone" OFF)
 add_executable(consumer main.cpp)
 if(EXPECT_CORE_ONLY)
   find_package(intervote CONFIG REQUIRED COMPONENTS core)
-  foreach(target intervote::io intervote::builtins intervote::cgal intervote::nlopt intervote::sim
+  foreach(target intervote::io intervote::builtins intervote::cgal intervote::linear intervote::nlopt
+                 intervote::sim
                  intervote::experiment nlohmann_json::nlohmann_json SQLite::SQLite3)
     if(TARGET ${target})
       message(FATAL_ERROR "a core-only intervote package defines ${target}")
