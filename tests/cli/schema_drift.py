@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The JSON Schemas of docs/ against the program, so the two cannot drift apart.
 
-usage: schema_drift.py INTERVOTE DOCS CASES [--without cgal,nlopt]
+usage: schema_drift.py INTERVOTE DOCS CASES [--without cgal,linear,nlopt]
 
 1. Both schemas are valid draft 2020-12 schemas.
 2. Every example of DOCS/examples validates (vote-*.json against the ballot schema, the others
@@ -77,7 +77,7 @@ def help_catalogues(intervote):
 
 
 # Names each solver adds to the registry: absent from a build without it.
-SOLVER_NAMES = {"cgal": {"polygon"}, "nlopt": {"where", "consensus"}}
+SOLVER_NAMES = {"cgal": {"polygon"}, "linear": {"linear"}, "nlopt": {"where", "consensus"}}
 
 
 def check_catalogues(intervote, schema, without):
@@ -180,6 +180,10 @@ def key_probes(base, without):
     if "cgal" not in without:
         probes.append((("$defs", "polygon"),
                        with_restriction({"keep": {"polygon": {**triangle, PROBE: 1}}})))
+    if "linear" not in without:
+        probes.append((("$defs", "linear", "items"),
+                       with_restriction({"keep": {"linear": [{"a": {"speed": 1}, "le": 1,
+                                                              PROBE: 1}]}})))
     return probes
 
 

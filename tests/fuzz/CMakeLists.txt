@@ -21,5 +21,11 @@ if(TARGET intervote_cgal)
   intervote_fuzzer(fuzz_polygon intervote::cgal)
 endif()
 
+if(TARGET intervote_linear)
+  # The polytope algebra's two exact routes: the library's internal headers.
+  intervote_fuzzer(fuzz_linear intervote::linear)
+  target_include_directories(fuzz_linear PRIVATE ${PROJECT_SOURCE_DIR}/solvers/linear/src)
+endif()
+
 # Scenarios read as the CLI reads them: every kind of every solver this build has.
 intervote_fuzzer(fuzz_decide intervote::builtins)

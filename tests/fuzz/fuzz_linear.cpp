@@ -1,0 +1,215 @@
+// Linear restrictions (intervote::linear) applied to a box, and the polytope algebra behind them.
+//
+// Input: a domain of 2 or 3 components (some circular), a box of it, and one to three
+// restrictions kept or forbidden: conjunctions of one to three half-spaces over random components
+// (coefficients and bounds on a coarse grid, so parallel, coincident and axis-aligned facets are
+// common, or now and then any 8 bytes as a double), or now and then a box. A restriction that is
+// refused must be refused with InputError; anything else is a finding. For one that is accepted:
+// at points drawn in the box, off every facet (each restriction's classify() of a small box
+// around the point is not boundary), the region holds x exactly when every restriction admits
+// it; such a point lies in exactly one piece and in the hull; sampled and nearest points lie in
+// the region and its hull. And the two exact routes agree: every part over two coupled
+// components has the same hull from its polygon (exact signs) as from CGAL's exact linear
+// programs, and the same emptiness.
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "exact_lp.hpp"
+#include "fuzz_support.hpp"
+#include "intervote/error.hpp"
+#include "intervote/geometry/box.hpp"
+#include "intervote/linear/linear_restriction.hpp"
+#include "intervote/linear/polytope_region.hpp"
+#include "intervote/random.hpp"
+#include "intervote/region/box_region.hpp"
+#include "intervote/restriction/box_restriction.hpp"
+#include "polytope_support.hpp"
+
+namespace {
+
+using namespace intervote;
+using fuzz::Bytes;
+using linear::HalfSpace;
+using linear::LinearRestriction;
+
+double any_double(Bytes& in) {
+  std::uint64_t bits = 0;
+  for (int k = 0; k < 8; ++k)
+    bits = bits << 8 | in.byte();
+  double v = 0;
+  std::memcpy(&v, &bits, sizeof v);
+  return v;
+}
+
+// A coefficient: quarters in [-2, 2], or (one time in 16) any double.
+double coefficient(Bytes& in) {
+  if (in.below(16) == 0) return any_double(in);
+  return (static_cast<double>(in.below(17)) - 8) / 4;
+}
+
+struct Case {
+  std::shared_ptr<const Domain> domain;
+  Box box;
+  bool box_has_a_point = false;
+  std::vector<RestrictionPtr> restrictions;
+};
+
+Case decode(Bytes& in) {
+  Case k;
+  std::vector<Component> cs;
+  const unsigned n = 2 + in.below(2);
+  for (unsigned i = 0; i < n; ++i) {
+    Component c;
+    c.name = "c" + std::to_string(i);
+    c.circular = in.below(3) == 0;
+    c.min = static_cast<double>(in.below(8)) - 4;
+    c.max = c.min + 1 + in.below(8);
+    cs.push_back(c);
+  }
+  k.domain = std::make_shared<const Domain>(cs);
+  const Domain& d = *k.domain;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const Component& c = d[i];
+    double a = c.min + c.width() / 8 * in.below(9), b = c.min + c.width() / 8 * in.below(9);
+    if (!c.circular && a > b) std::swap(a, b);
+    if (c.circular && a == c.max) a = c.min;
+    if (in.below(8) == 0) b = a;
+    k.box.push_back(make_interval(c, a, b, /*within_domain=*/true, "box"));
+    k.box_has_a_point = k.box_has_a_point || k.box.back().degenerate();
+  }
+  const unsigned m = 1 + in.below(3);
+  for (unsigned r = 0; r < m; ++r) {
+    const auto mode = in.flag() ? RestrictionMode::keep : RestrictionMode::forbid;
+    if (in.below(6) == 0) {
+      Box b;
+      for (const Component& c : d.components()) {
+        double lo = c.min + c.width() / 8 * in.below(9), hi = c.min + c.width() / 8 * in.below(9);
+        if (!c.circular && lo > hi) std::swap(lo, hi);
+        b.push_back(make_interval(c, lo, hi, false, "box"));
+      }
+      k.restrictions.push_back(std::make_shared<BoxRestriction>(k.domain, b, mode));
+      continue;
+    }
+    std::vector<HalfSpace> halves(1 + in.below(3));
+    for (HalfSpace& h : halves) {
+      for (std::size_t i = 0; i < d.size(); ++i)
+        if (in.flag()) h.a.emplace_back(d[i].name, coefficient(in));
+      // A bound through the domain's grid of eighths (scaled by the coefficients' size).
+      h.le = in.below(16) == 0 ? any_double(in) : (static_cast<double>(in.below(33)) - 16) / 4;
+    }
+    k.restrictions.push_back(std::make_shared<LinearRestriction>(k.domain, halves, mode, "linear"));
+  }
+  return k;
+}
+
+std::optional<Point> draw(const Domain& d, const Box& b, Rng& rng) {
+  Point x(d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const double w = width(d[i], b[i]);
+    x[i] = w == 0 ? b[i].lo : wrap(d[i], b[i].lo + w * rng.uniform());
+    if (!d[i].circular && (x[i] == d[i].min || x[i] == d[i].max)) return std::nullopt;
+  }
+  return x;
+}
+
+// Whether every restriction certifies a small box around x as inside or outside: x is on no
+// facet and no bound.
+bool off_every_edge(const Case& k, const Point& x) {
+  const Domain& d = *k.domain;
+  Box around;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const Component& c = d[i];
+    const double eps = c.width() * 1e-6;
+    around.push_back(c.circular
+                         ? make_interval(c, x[i] - eps, x[i] + eps, false, "around")
+                         : Interval{std::max(c.min, x[i] - eps), std::min(c.max, x[i] + eps)});
+  }
+  for (const auto& r : k.restrictions)
+    if (r->classify(around) == Verdict::boundary) return false;
+  return true;
+}
+
+// The part's hull and emptiness by the exact linear programs, against the polygon's.
+void check_routes(const Domain& d, const linear::Polytope& p) {
+  if (p.over.size() != 2 || p.facets() == 0) return;
+  const linear::detail::Program lp = linear::detail::program(p);
+  FUZZ_CHECK(lp.feasible() == !linear::empty(d, p));
+  if (!lp.feasible()) return;
+  const Box h = linear::hull(d, p);
+  for (std::size_t j = 0; j < 2; ++j) {
+    std::vector<double> c(2, 0.0);
+    c[j] = 1;
+    const auto lo = lp.optimum(c, false), hi = lp.optimum(c, true);
+    FUZZ_CHECK(lo && hi);
+    Interval v{linear::detail::bracket(*lo).lo, linear::detail::bracket(*hi).hi};
+    const Component& comp = d[p.over[j]];
+    if (comp.circular && v.lo == comp.max) v = {comp.min, comp.min};
+    FUZZ_CHECK(h[p.over[j]] == v);
+  }
+}
+
+void check(const Case& k) {
+  const Domain& d = *k.domain;
+  RegionPtr region = std::make_shared<BoxRegion>(k.domain, k.box);
+  for (const auto& r : k.restrictions)
+    region = r->apply(region);
+  if (const auto* pr = dynamic_cast<const linear::PolytopeRegion*>(region.get()))
+    for (const linear::Polytope& p : pr->parts()) {
+      FUZZ_CHECK(!linear::empty(d, p));
+      check_routes(d, p);
+    }
+  const RegionList pieces = region->pieces();
+  const Box hull = region->empty() ? Box{} : region->hull();
+  if (!region->empty()) FUZZ_CHECK(valid_box(d, hull, /*within_domain=*/true));
+  Rng rng(k.restrictions.size() * 31 + pieces.size());
+  for (int s = 0; s < 48; ++s) {
+    const auto x = draw(d, k.box, rng);
+    if (!x || !off_every_edge(k, *x)) continue;
+    bool admitted = true;
+    for (const auto& r : k.restrictions)
+      admitted = admitted && r->admits(*x);
+    const bool in = region->contains(*x);
+    FUZZ_CHECK(in == admitted);
+    std::size_t holders = 0;
+    for (const auto& p : pieces)
+      holders += p->contains(*x) ? 1 : 0;
+    FUZZ_CHECK(holders == (in ? 1u : 0u));
+    if (in) FUZZ_CHECK(contains(d, hull, *x));
+  }
+  if (region->empty()) return;
+  for (int s = 0; s < 6; ++s) {
+    const auto x = region->sample(rng);
+    if (!x) break;
+    FUZZ_CHECK(contains(d, hull, *x));
+    FUZZ_CHECK(region->contains(*x));
+  }
+  if (const auto y = draw(d, whole(d), rng))
+    if (const auto near = region->nearest(*y)) {
+      FUZZ_CHECK(region->contains(*near));
+      FUZZ_CHECK(contains(d, hull, *near));
+    }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size > 512) return 0;
+  Bytes in(data, size);
+  Case k;
+  try {
+    k = decode(in);
+  } catch (const InputError&) {
+    return 0;  // a refused restriction: the contract for bad input
+  }
+  check(k);
+  return 0;
+}
