@@ -2,6 +2,7 @@
 find_package(CGAL REQUIRED)
 
 add_library(intervote_cgal
+  src/convex_parts.cpp
   src/plane.cpp
   src/plane_set.cpp
   src/polygon_region.cpp
@@ -19,7 +20,7 @@ set_target_properties(intervote_cgal PROPERTIES EXPORT_NAME cgal OUTPUT_NAME int
 target_include_directories(intervote_cgal PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(intervote_cgal PUBLIC intervote::core intervote::io CGAL::CGAL
+target_link_libraries(intervote_cgal PUBLIC intervote::core intervote::io intervote::linear CGAL::CGAL
                       PRIVATE $<BUILD_INTERFACE:intervote_warnings>)
 
 # Regions are shared across threads for reading: CGAL's lazy exact numbers are thread-safe only

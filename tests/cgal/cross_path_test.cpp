@@ -202,7 +202,9 @@ Point point_in(Gen& g, const Domain& d, const Box& b, bool grid) {
 }
 
 TEST(CrossPath, RegionsPiecesAndMeasureAgree) {
-  int compared = 0, polygon_regions = 0, split = 0, thin = 0;
+  // Rectangles with exact edges go the linear solver's route (a rectangle is the box it is,
+  // one through the seam two boxes); others stay CGAL polygon sets: both must agree.
+  int compared = 0, polygon_regions = 0, convex_route = 0, split = 0, thin = 0;
   for (std::uint64_t seed = 1; seed <= 1500; ++seed) {
     Gen g(seed * 104729);
     const Case c = random_case(g);
@@ -232,6 +234,9 @@ TEST(CrossPath, RegionsPiecesAndMeasureAgree) {
     SCOPED_TRACE(what.str());
     ++compared;
     if (b->kind() == "polygon") ++polygon_regions;
+    for (const RestrictionPtr& r : polys)
+      if (const auto* pr = dynamic_cast<const PolygonRestriction*>(r.get()))
+        if (pr->convex_parts()) ++convex_route;
     ASSERT_EQ(a->empty(), b->empty());
     const std::vector<Box> ha = hulls(a), hb = hulls(b);
     EXPECT_EQ(ha, hb);
@@ -257,11 +262,13 @@ TEST(CrossPath, RegionsPiecesAndMeasureAgree) {
     }
     if (::testing::Test::HasFailure()) break;
   }
-  EXPECT_GT(polygon_regions, 800);
+  EXPECT_GT(polygon_regions, 300);
+  EXPECT_GT(convex_route, 1000);
   EXPECT_GT(split, 100);
   EXPECT_GT(thin, 20);
-  std::cout << compared << " scenarios, " << polygon_regions << " polygon regions, " << split
-            << " split, " << thin << " lower-dimensional\n";
+  std::cout << compared << " scenarios, " << polygon_regions << " polygon regions, " << convex_route
+            << " rectangles as convex parts, " << split << " split, " << thin
+            << " lower-dimensional\n";
 }
 
 TEST(CrossPath, DecisionsAgree) {
@@ -357,7 +364,7 @@ TEST(CrossPath, DecisionsAgree) {
     if (::testing::Test::HasFailure()) break;
   }
   EXPECT_GT(decided, 400);
-  EXPECT_GT(polygon_winners, 200);
+  EXPECT_GT(polygon_winners, 100);
   EXPECT_GT(same_action, 20 * equidistant);
   std::cout << decided << " decisions, " << polygon_winners << " won by polygon regions, "
             << same_action << " same action, " << equidistant << " equidistant ties\n";

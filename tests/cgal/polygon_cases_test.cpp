@@ -46,9 +46,9 @@ const Ring kHexagon{{1, 30}, {2, 30}, {2.5, 45}, {2, 60}, {1, 60}, {0.5, 45}};
 TEST(PolygonCases, BoxMinusHexagon) {
   const auto r = poly(kMotion, {"speed", "heading"}, kHexagon, Mode::forbid);
   const RegionPtr out = r->apply(box_region(kMotion, {{0, 3}, {0, 90}}));
-  EXPECT_EQ(out->kind(), "polygon");
+  // Convex parts of the hexagon, peeled from the box by the linear solver.
+  EXPECT_EQ(out->kind(), "polytope");
   EXPECT_DOUBLE_EQ(out->measure(), 270.0 - 45.0);
-  EXPECT_EQ(out->size(), 1u);  // one polygon with a hole
   ASSERT_EQ(out->pieces().size(), 1u);
   EXPECT_EQ(out->hull(), (Box{{0, 3}, {0, 90}}));
   EXPECT_FALSE(out->contains({1.5, 45}));

@@ -115,8 +115,9 @@ TEST(PolygonScenario, ErrorsNameTheirField) {
 }
 
 // Over three components a polygon on (speed, heading) and one on (heading, depth) have no
-// common plane: the second goes through the core's paving of the first's region. Every point
-// the result gives must satisfy both.
+// common plane: both are convex parts with exact edges, so the second cuts the first's
+// polytopes into polytopes over all three (exact). Every point the result gives must satisfy
+// both.
 TEST(PolygonScenario, PolygonsOverTwoPlanes) {
   const auto d = std::make_shared<const Domain>(std::vector<Component>{
       {"speed", 0, 3, false}, {"heading", 0, 360, true}, {"depth", 0, 10, false}});
@@ -129,9 +130,10 @@ TEST(PolygonScenario, PolygonsOverTwoPlanes) {
       std::vector<Ring>{}, PolygonRestriction::Mode::keep);
   const RegionPtr start = std::make_shared<BoxRegion>(d, Box{{0, 3}, {0, 360}, {0, 10}});
   const RegionPtr one = a->apply(start);
-  EXPECT_EQ(one->kind(), "polygon");
+  EXPECT_EQ(one->kind(), "polytope");
   const RegionPtr two = b->apply(one);
   ASSERT_FALSE(two->empty());
+  EXPECT_EQ(two->kind(), "polytope");
   intervote::Rng rng(3);
   for (int k = 0; k < 200; ++k) {
     const auto x = two->sample(rng);

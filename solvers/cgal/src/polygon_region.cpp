@@ -127,6 +127,68 @@ std::shared_ptr<PolygonRegion> PolygonRegion::from_boxes(std::shared_ptr<const D
                                          std::move(thin));
 }
 
+std::shared_ptr<PolygonRegion> PolygonRegion::from_polytopes(
+    std::shared_ptr<const Domain> domain, const Plane& plane,
+    std::span<const linear::Polytope> parts) {
+  std::vector<Box> boxes;
+  std::vector<Box> rests;
+  std::vector<std::vector<Polygon_2>> polygons;
+  std::vector<Thin> thin;
+  for (const linear::Polytope& p : parts) {
+    for (std::size_t c : p.over)
+      if (c != plane.first() && c != plane.second()) return nullptr;
+    if (p.is_box()) {
+      boxes.push_back(p.box);
+      continue;
+    }
+    // The vertices, exactly: each the meeting of two lines whose coefficients are doubles.
+    std::vector<Point_2> vs;
+    for (const auto& [l1, l2] : linear::polygon_vertices(p, plane.first(), plane.second())) {
+      const Kernel::Line_2 a(FT(l1.a), FT(l1.b), -FT(l1.c)), b(FT(l2.a), FT(l2.b), -FT(l2.c));
+      const auto meet = CGAL::intersection(a, b);
+      const Point_2* v = meet ? boost::get<Point_2>(&*meet) : nullptr;
+      if (!v) continue;  // the lines of a vertex are never parallel
+      if (vs.empty() || (*v != vs.back() && *v != vs.front())) vs.push_back(*v);
+    }
+    const Box rest = plane.rest(p.box);
+    bool flat = vs.size() < 3;
+    for (std::size_t k = 2; k < vs.size() && flat; ++k)
+      flat = CGAL::collinear(vs[0], vs[1], vs[k]);
+    if (vs.empty()) continue;
+    if (flat) {
+      // A segment or a point: its two extreme vertices.
+      auto lo = std::min_element(vs.begin(), vs.end()), hi = std::max_element(vs.begin(), vs.end());
+      thin.push_back({*lo, *hi, rest});
+      continue;
+    }
+    auto at = std::find(rests.begin(), rests.end(), rest);
+    if (at == rests.end()) {
+      rests.push_back(rest);
+      polygons.emplace_back();
+      at = rests.end() - 1;
+    }
+    polygons[static_cast<std::size_t>(at - rests.begin())].emplace_back(vs.begin(), vs.end());
+  }
+  auto region = from_boxes(domain, plane, boxes);
+  std::vector<Cell> cells = region->polygon_cells();
+  std::vector<Thin> thin_all = region->thin_parts();
+  thin_all.insert(thin_all.end(), thin.begin(), thin.end());
+  for (std::size_t k = 0; k < rests.size(); ++k) {
+    auto s = std::make_unique<Polygon_set_2>();
+    s->join(polygons[k].begin(), polygons[k].end());
+    // Cells of one rest from the boxes and from the polytopes are one set.
+    for (auto c = cells.begin(); c != cells.end(); ++c)
+      if (c->rest == rests[k]) {
+        s->join(c->shape->set());
+        cells.erase(c);
+        break;
+      }
+    cells.push_back({std::make_shared<const PlaneSet>(std::move(s)), rests[k]});
+  }
+  return std::make_shared<PolygonRegion>(std::move(domain), plane, std::move(cells),
+                                         std::move(thin_all));
+}
+
 RegionPtr PolygonRegion::make(std::vector<Cell> cells, std::vector<Thin> thin) const {
   return std::make_shared<PolygonRegion>(domain_ptr(), plane_, std::move(cells), std::move(thin));
 }

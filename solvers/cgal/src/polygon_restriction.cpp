@@ -6,8 +6,10 @@
 
 #include <CGAL/Polygon_2_algorithms.h>
 
+#include "convex_parts.hpp"
 #include "intervote/cgal/polygon_region.hpp"
 #include "intervote/error.hpp"
+#include "intervote/linear/polytope_region.hpp"
 #include "intervote/region/box_region.hpp"
 #include "region_support.hpp"
 #include "thin.hpp"
@@ -177,6 +179,15 @@ PolygonRestriction::PolygonRestriction(std::shared_ptr<const Domain> domain,
     : domain_(std::move(domain)), plane_(plane_of(*domain_, over, field)), mode_(mode) {
   const bool swap = domain_->index(over[0], field) > domain_->index(over[1], field);
   init(shape_set(outer, holes, plane_, swap, field), field);
+  if (holes.empty()) {
+    // The checked ring, counter-clockwise in the plane's order: its vertices are the doubles
+    // given, so converting them back is exact.
+    const Polygon_2 r = ring(outer, plane_, swap, member(field, "points"));
+    std::vector<std::array<double, 2>> ccw;
+    for (auto v = r.vertices_begin(); v != r.vertices_end(); ++v)
+      ccw.push_back({CGAL::to_double(v->x()), CGAL::to_double(v->y())});
+    convex_ = detail::convex_parts(*domain_, plane_, ccw);
+  }
 }
 
 PolygonRestriction::PolygonRestriction(std::shared_ptr<const Domain> domain,
@@ -202,6 +213,26 @@ void PolygonRestriction::init(std::unique_ptr<Polygon_set_2> raw, const std::str
 
 RegionPtr PolygonRestriction::apply(const RegionPtr& region) const {
   if (region->empty()) return region;
+  const auto* polytopes = dynamic_cast<const linear::PolytopeRegion*>(region.get());
+  if (convex_) {
+    // A rectangle: the box restriction it is (any region kind has the box algebra).
+    if (convex_->size() == 1 && convex_->front().is_box())
+      return mode_ == Mode::keep ? region->keep(convex_->front().box)
+                                 : region->forbid(convex_->front().box);
+    std::vector<linear::Polytope> parts;
+    if (const BoxList* boxes = region->as_boxes())
+      parts = linear::PolytopeRegion::parts_of(as_span(*boxes));
+    else if (polytopes)
+      parts = polytopes->parts();
+    if (region->as_boxes() || polytopes)
+      return mode_ == Mode::keep ? linear::PolytopeRegion::keep_any(domain_, parts, *convex_)
+                                 : linear::PolytopeRegion::forbid_all(domain_, parts, *convex_);
+  }
+  if (polytopes) {
+    // Convex polytopes over this plane are exact polygon sets too.
+    if (const auto p = PolygonRegion::from_polytopes(domain_, plane_, polytopes->parts()))
+      return mode_ == Mode::keep ? p->keep_set(*band_) : p->forbid_set(*band_);
+  }
   if (const BoxList* boxes = region->as_boxes()) {
     // Boxes the set leaves alone or removes whole, told without a Boolean operation (exact):
     // forbid keeps A when R misses A's interior and removes A inside R; keep keeps A inside F.

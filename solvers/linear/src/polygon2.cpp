@@ -159,6 +159,12 @@ Interval Polygon2::bounds(int k) const {
   return out;
 }
 
+void Polygon2::vertex_lines(std::vector<std::pair<Line, Line>>& out) const {
+  out.clear();
+  for (const Vertex& v : vertices_)
+    out.emplace_back(lines_[v.i], lines_[v.j]);
+}
+
 double Polygon2::area() const {
   boost::container::small_vector<std::pair<double, double>, 8> v;
   approximate(v);

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "intervote/detail/small_vector.hpp"
 #include "intervote/linear/polytope.hpp"
@@ -39,6 +40,8 @@ class Polygon2 {
   Interval bounds(int k) const;
   // The area, in double precision.
   double area() const;
+  // The vertices as the two lines meeting at each, in counter-clockwise order.
+  void vertex_lines(std::vector<std::pair<Line, Line>>& out) const;
   // The vertices, approximately (doubles), in counter-clockwise order.
   void approximate(boost::container::small_vector<std::pair<double, double>, 8>& out) const;
 

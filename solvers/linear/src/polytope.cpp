@@ -272,6 +272,19 @@ Polytope from_box(const Box& b) {
   return p;
 }
 
+std::vector<std::pair<PlaneLine, PlaneLine>> polygon_vertices(const Polytope& p, std::size_t x,
+                                                              std::size_t y) {
+  Polytope q = p;
+  widen_to(q, {x, y});
+  std::vector<std::pair<Line, Line>> lines;
+  Polygon2(q).vertex_lines(lines);
+  std::vector<std::pair<PlaneLine, PlaneLine>> out;
+  out.reserve(lines.size());
+  for (const auto& [i, j] : lines)
+    out.push_back({{i.a, i.b, i.c}, {j.a, j.b, j.c}});
+  return out;
+}
+
 bool empty(const Domain& d, const Polytope& p) {
   Polytope s = p;
   return !simplify(d, s) || !feasible_after_simplify(s);

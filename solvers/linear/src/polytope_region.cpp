@@ -80,6 +80,41 @@ RegionPtr PolytopeRegion::forbid_set(const std::shared_ptr<const Domain>& domain
   return make(domain, std::vector<Polytope>(out.begin(), out.end()));
 }
 
+RegionPtr PolytopeRegion::keep_any(const std::shared_ptr<const Domain>& domain,
+                                   std::span<const Polytope> parts,
+                                   std::span<const Polytope> sets) {
+  // The sets may overlap (a polygon's copies one period apart, on a band narrower than it):
+  // what set k adds is its part outside sets 1..k-1, so the parts stay interior-disjoint.
+  std::vector<Polytope> all;
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    PolytopeList cur;
+    for (const Polytope& p : parts)
+      intersect(*domain, p, sets[k], cur);
+    for (std::size_t j = 0; j < k && !cur.empty(); ++j) {
+      PolytopeList next;
+      for (const Polytope& p : cur)
+        subtract(*domain, p, sets[j], next);
+      cur = std::move(next);
+    }
+    all.insert(all.end(), cur.begin(), cur.end());
+  }
+  return make(domain, std::move(all));
+}
+
+RegionPtr PolytopeRegion::forbid_all(const std::shared_ptr<const Domain>& domain,
+                                     std::span<const Polytope> parts,
+                                     std::span<const Polytope> sets) {
+  // cl(cl(A \ R_1) \ R_2) = cl(A \ (R_1 ∪ R_2)) for closed R_1, R_2.
+  std::vector<Polytope> cur(parts.begin(), parts.end());
+  for (const Polytope& r : sets) {
+    PolytopeList out;
+    for (const Polytope& p : cur)
+      subtract(*domain, p, r, out);
+    cur.assign(out.begin(), out.end());
+  }
+  return make(domain, std::move(cur));
+}
+
 Box PolytopeRegion::hull() const {
   compute_hulls();
   return hull_;

@@ -74,6 +74,14 @@ void corner(const Polytope& p, std::span<const double> row, bool greatest, std::
 
 }  // namespace
 
+}  // namespace intervote::linear::detail
+
+namespace intervote::linear {
+
+using detail::affine_sign;
+using detail::corner;
+using detail::facet;
+
 bool simplify(const Domain& d, Polytope& p) {
   (void)d;
   if (p.facets() == 0) return true;
@@ -137,6 +145,10 @@ bool simplify(const Domain& d, Polytope& p) {
   p.over = std::move(over);
   return true;
 }
+
+}  // namespace intervote::linear
+
+namespace intervote::linear::detail {
 
 Program program(const Polytope& p) {
   Program lp(p.over.size());

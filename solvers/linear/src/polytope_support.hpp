@@ -29,10 +29,7 @@ void add_facet(Polytope& p, std::span<const double> a, double b);
 void band_parts(const Domain& d, const Polytope& p, const std::vector<std::size_t>& comps,
                 PolytopeList& out);
 
-// Exact clean-up: folds facets over one component whose bound is a double into the box, drops
-// facets the box satisfies everywhere, and the components no facet uses from `over`. False
-// when a facet excludes the whole box (p is then empty).
-bool simplify(const Domain& d, Polytope& p);
+using linear::simplify;
 
 // The linear program of p over its `over` components (variables in that order).
 Program program(const Polytope& p);

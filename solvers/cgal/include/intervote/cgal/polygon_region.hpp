@@ -8,6 +8,7 @@
 
 #include "intervote/cgal/plane.hpp"
 #include "intervote/cgal/plane_set.hpp"
+#include "intervote/linear/polytope.hpp"
 #include "intervote/region/region.hpp"
 
 namespace intervote::cgal {
@@ -40,6 +41,12 @@ class PolygonRegion final : public Region {
   // The exact union of boxes (each box a rectangle, cut at the seams), on the given plane.
   static std::shared_ptr<PolygonRegion> from_boxes(std::shared_ptr<const Domain> domain,
                                                    const Plane& plane, std::span<const Box> boxes);
+
+  // The exact union of convex polytopes (intervote::linear's parts) whose facets use only the
+  // plane's components; nullptr when one uses another.
+  static std::shared_ptr<PolygonRegion> from_polytopes(std::shared_ptr<const Domain> domain,
+                                                       const Plane& plane,
+                                                       std::span<const linear::Polytope> parts);
 
   const Plane& plane() const { return plane_; }
   const std::vector<Cell>& polygon_cells() const { return cells_; }

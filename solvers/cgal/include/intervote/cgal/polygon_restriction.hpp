@@ -2,11 +2,13 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "intervote/cgal/plane.hpp"
 #include "intervote/cgal/plane_set.hpp"
+#include "intervote/linear/polytope.hpp"
 #include "intervote/restriction/distances.hpp"
 #include "intervote/restriction/restriction.hpp"
 
@@ -18,8 +20,13 @@ namespace intervote::cgal {
 // reach past [min, max] (a heading from -10 to 10): the polygon is mapped onto the circle by
 // cutting it at the seam (its copies shifted by whole periods, intersected with the band).
 //
-// apply() is exact on BoxRegion and on PolygonRegion over the same two components; any other
-// region is handed to its constrain() (the core's paving, certified by classify()).
+// A polygon without holes whose convex parts have edges on lines with exact double coefficients
+// (integer or binary-fraction coordinates, say) is applied as those convex parts, by the linear
+// solver's peeling (intervote::linear: exact, and a rectangle is a box restriction); a polygon
+// with holes, a union of shapes, or one with other coordinates is a CGAL polygon set.
+// apply() is exact on BoxRegion, PolytopeRegion (over the plane) and PolygonRegion over the same
+// two components; any other region is handed to its constrain() (the core's paving, certified by
+// classify()).
 class PolygonRestriction final : public Restriction, public Distances {
  public:
   using Mode = RestrictionMode;
@@ -50,6 +57,10 @@ class PolygonRestriction final : public Restriction, public Distances {
   const Plane& plane() const { return plane_; }
   // The polygon on the band of the plane (cut at the seams): F for keep, R for forbid.
   const PlaneSet& set() const { return *band_; }
+  // The polygon as convex polytopes on the band, when it goes the linear route (else nullptr).
+  const std::vector<linear::Polytope>* convex_parts() const {
+    return convex_ ? &*convex_ : nullptr;
+  }
 
   std::string_view kind() const override { return "polygon"; }
   RegionPtr apply(const RegionPtr& region) const override;
@@ -69,6 +80,7 @@ class PolygonRestriction final : public Restriction, public Distances {
   std::shared_ptr<const PlaneSet> band_;
   // The band set and its copies one period away: a point on a seam sees both sides of it.
   std::shared_ptr<const PlaneSet> extended_;
+  std::optional<std::vector<linear::Polytope>> convex_;
 
   void init(std::unique_ptr<Polygon_set_2> raw, const std::string& field);
 };

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -40,6 +41,22 @@ using PolytopeList = boost::container::small_vector<Polytope, 2>;
 
 // A box as a polytope (no facets).
 Polytope from_box(const Box& b);
+
+// Exact clean-up: folds facets over one component whose bound is a double (b / a exact) into
+// the box, drops facets the box satisfies everywhere and the components no facet uses. False
+// when a facet excludes the whole box (p is then empty); true does not prove p non-empty.
+bool simplify(const Domain& d, Polytope& p);
+
+// A line a x + b y = c of the plane of two components.
+struct PlaneLine {
+  double a, b, c;
+};
+// p's convex polygon in the plane of components x < y (p's facets use no other component):
+// each vertex as the two lines meeting there, counter-clockwise, a degenerate polygon's
+// vertices repeated; empty when p is. For exact constructions elsewhere (the lines' doubles are
+// p's own).
+std::vector<std::pair<PlaneLine, PlaneLine>> polygon_vertices(const Polytope& p, std::size_t x,
+                                                              std::size_t y);
 
 // Exact emptiness (an exact linear program when facets remain after the exact tests against
 // the box).

@@ -38,6 +38,15 @@ class PolytopeRegion final : public Region {
   static RegionPtr forbid_set(const std::shared_ptr<const Domain>& domain,
                               std::span<const Polytope> parts, const Polytope& r);
 
+  // cl(region ∩ (F_1 ∪ F_2 ∪ ...)) and cl(region \ (R_1 ∪ R_2 ∪ ...)) for convex sets that
+  // cover a non-convex one (a polygon's convex parts, its copies a period apart; they may
+  // overlap): the union of the intersections, each without the sets before it, and the
+  // differences in turn.
+  static RegionPtr keep_any(const std::shared_ptr<const Domain>& domain,
+                            std::span<const Polytope> parts, std::span<const Polytope> sets);
+  static RegionPtr forbid_all(const std::shared_ptr<const Domain>& domain,
+                              std::span<const Polytope> parts, std::span<const Polytope> sets);
+
   std::string_view kind() const override { return "polytope"; }
   bool empty() const override { return parts_.empty(); }
   Box hull() const override;
