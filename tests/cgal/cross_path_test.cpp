@@ -166,9 +166,12 @@ RestrictionPtr twin(Gen& g, const Case& c, const std::shared_ptr<BoxRestriction>
   const std::array<std::string, 2> over =
       swap ? std::array<std::string, 2>{d[c.j].name, d[c.i].name}
            : std::array<std::string, 2>{d[c.i].name, d[c.j].name};
-  return std::make_shared<PolygonRestriction>(
-      c.domain, over, ring, std::vector<Ring>{},
-      r->mode() == BMode::keep ? PMode::keep : PMode::forbid);
+  const PMode mode = r->mode() == BMode::keep ? PMode::keep : PMode::forbid;
+  // Half the twins as a union of one shape: always a CGAL polygon set, the other route.
+  if (g.chance(0.5))
+    return std::make_shared<PolygonRestriction>(
+        c.domain, over, std::vector<PolygonRestriction::Shape>{{ring, {}}}, mode);
+  return std::make_shared<PolygonRestriction>(c.domain, over, ring, std::vector<Ring>{}, mode);
 }
 
 std::vector<Box> hulls(const RegionPtr& r) {
@@ -202,8 +205,9 @@ Point point_in(Gen& g, const Domain& d, const Box& b, bool grid) {
 }
 
 TEST(CrossPath, RegionsPiecesAndMeasureAgree) {
-  // Rectangles with exact edges go the linear solver's route (a rectangle is the box it is,
-  // one through the seam two boxes); others stay CGAL polygon sets: both must agree.
+  // Rectangles given as one polygon go the linear solver's route (a rectangle is the box it
+  // is, one through the seam two boxes); given as a union of shapes they are CGAL polygon
+  // sets: both must agree with the box path.
   int compared = 0, polygon_regions = 0, convex_route = 0, split = 0, thin = 0;
   for (std::uint64_t seed = 1; seed <= 1500; ++seed) {
     Gen g(seed * 104729);
@@ -263,7 +267,7 @@ TEST(CrossPath, RegionsPiecesAndMeasureAgree) {
     if (::testing::Test::HasFailure()) break;
   }
   EXPECT_GT(polygon_regions, 300);
-  EXPECT_GT(convex_route, 1000);
+  EXPECT_GT(convex_route, 800);
   EXPECT_GT(split, 100);
   EXPECT_GT(thin, 20);
   std::cout << compared << " scenarios, " << polygon_regions << " polygon regions, " << convex_route

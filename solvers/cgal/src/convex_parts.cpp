@@ -36,6 +36,15 @@ std::optional<double> exact_product(double a, double b) {
 // coefficients are exact.
 std::optional<std::array<double, 3>> edge_line(const std::array<double, 2>& p,
                                                const std::array<double, 2>& q) {
+  // An axis-parallel edge is the line y = p.y (or x = p.x) itself, whatever its length.
+  if (p[1] == q[1] && p[0] != q[0]) {
+    const double s = q[0] > p[0] ? -1.0 : 1.0;  // interior above when going right
+    return std::array<double, 3>{0.0, s, s * p[1]};
+  }
+  if (p[0] == q[0] && p[1] != q[1]) {
+    const double s = q[1] > p[1] ? 1.0 : -1.0;  // interior left when going up
+    return std::array<double, 3>{s, 0.0, s * p[0]};
+  }
   const auto a = exact_sum(q[1], -p[1]), b = exact_sum(p[0], -q[0]);
   if (!a || !b) return std::nullopt;
   const auto ax = exact_product(*a, p[0]), by = exact_product(*b, p[1]);
