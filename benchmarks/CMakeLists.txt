@@ -14,6 +14,7 @@ if(TARGET intervote_cgal)
   # Decision time over 2 … 256 behaviours, box and polygon restrictions.
   add_executable(intervote_bench_scaling scaling_benchmark.cpp)
   target_link_libraries(intervote_bench_scaling PRIVATE intervote::core intervote::io intervote::cgal
+                        intervote::linear
                         benchmark::benchmark benchmark::benchmark_main intervote_warnings)
 endif()
 

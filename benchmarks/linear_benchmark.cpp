@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
+#include "coupled_sector.hpp"
 #include "intervote/cgal/polygon_restriction.hpp"
 #include "intervote/linear/linear_restriction.hpp"
 #include "intervote/pipeline/action_selector.hpp"
@@ -35,42 +36,8 @@ using iv::linear::HalfSpace;
 using iv::linear::LinearRestriction;
 using Ring = PolygonRestriction::Ring;
 
-// The coupled set of polygon_benchmark.cpp: [near, 3] x the sector, widest at near + 0.3,
-// headings unrolled from the bearing (counter-clockwise in (speed, heading)).
-Ring coupled_ring(const Obstacle& o) {
-  const double lo = o.bearing - o.half, hi = o.bearing + o.half, near = o.near;
-  return {{near, o.bearing - 0.6 * o.half}, {near + 0.3, lo}, {3, o.bearing - o.half / 2},
-          {3, o.bearing + o.half / 2},      {near + 0.3, hi}, {near, o.bearing + 0.6 * o.half}};
-}
-
-// The ring's half-spaces with headings shifted by `shift` (the edge from p to q keeps the
-// interior on its left).
-std::vector<HalfSpace> half_spaces(const Ring& ring, double shift) {
-  std::vector<HalfSpace> out;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const auto& p = ring[i];
-    const auto& q = ring[(i + 1) % ring.size()];
-    const double a = q[1] - p[1], b = -(q[0] - p[0]);
-    out.push_back({{{"speed", a}, {"heading", b}}, a * p[0] + b * (p[1] + shift)});
-  }
-  return out;
-}
-
-// A convex ring forbidden as linear restrictions: headings read in [0, 360), so a ring through
-// the seam is two restrictions, its copies one period apart.
-std::vector<iv::RestrictionPtr> forbid_linear(const Ring& ring) {
-  double lo = ring[0][1], hi = ring[0][1];
-  for (const auto& v : ring) {
-    lo = std::min(lo, v[1]);
-    hi = std::max(hi, v[1]);
-  }
-  std::vector<iv::RestrictionPtr> out;
-  for (double shift : {-360.0, 0.0, 360.0})
-    if (hi + shift > 0 && lo + shift < 360)
-      out.push_back(std::make_shared<LinearRestriction>(paper_domain(), half_spaces(ring, shift),
-                                                        LinearRestriction::Mode::forbid));
-  return out;
-}
+using iv::bench::coupled_ring;
+using iv::bench::forbid_linear;
 
 // The paper's box as half-spaces: speed >= near, the sector's headings (through the seam: two
 // restrictions, each a box).
@@ -99,24 +66,13 @@ std::vector<Situation> situations(Set set, Kind kind) {
     obstacles.push_back(o);
     return iv::RestrictionPtr();
   });
-  std::size_t next = 0;
-  for (Situation& s : sits)
-    for (iv::Behavior& b : s.behaviors) {
-      if (b.name.rfind("AvoidObstacle", 0) != 0) continue;
-      const Obstacle& o = obstacles[next++];
-      std::vector<iv::RestrictionPtr> rs;
-      if (kind == Kind::box) rs.push_back(iv::bench::sector_box(o));
-      if (kind == Kind::polygon)
-        rs.push_back(set == Set::sector
-                         ? iv::bench::sector_polygon(o)
-                         : std::make_shared<PolygonRestriction>(
-                               paper_domain(), std::array<std::string, 2>{"speed", "heading"},
-                               coupled_ring(o), std::vector<Ring>{},
-                               PolygonRestriction::Mode::forbid));
-      if (kind == Kind::linear)
-        rs = set == Set::sector ? sector_linear(o) : forbid_linear(coupled_ring(o));
-      b.restrictions = std::move(rs);
-    }
+  iv::bench::restrict_obstacles(sits, obstacles, [&](const Obstacle& o) {
+    if (kind == Kind::box) return std::vector<iv::RestrictionPtr>{iv::bench::sector_box(o)};
+    if (kind == Kind::polygon)
+      return std::vector<iv::RestrictionPtr>{set == Set::sector ? iv::bench::sector_polygon(o)
+                                                                : iv::bench::coupled_polygon(o)};
+    return set == Set::sector ? sector_linear(o) : forbid_linear(coupled_ring(o));
+  });
   return sits;
 }
 
@@ -135,11 +91,8 @@ void bm_apply(benchmark::State& state, Kind kind) {
   o.near = 1;
   o.half = 30;
   const std::vector<iv::RestrictionPtr> rs =
-      kind == Kind::linear
-          ? forbid_linear(coupled_ring(o))
-          : std::vector<iv::RestrictionPtr>{std::make_shared<PolygonRestriction>(
-                paper_domain(), std::array<std::string, 2>{"speed", "heading"}, coupled_ring(o),
-                std::vector<Ring>{}, PolygonRestriction::Mode::forbid)};
+      kind == Kind::linear ? forbid_linear(coupled_ring(o))
+                           : std::vector<iv::RestrictionPtr>{iv::bench::coupled_polygon(o)};
   const iv::RegionPtr a = std::make_shared<iv::BoxRegion>(paper_domain(), iv::Box{{0, 3}, {0, 90}});
   const AllocationCount allocations;
   for (auto _ : state) {
