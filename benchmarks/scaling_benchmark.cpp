@@ -63,11 +63,13 @@ void bm_scale(benchmark::State& state, Kind kind) {
 
 BENCHMARK_CAPTURE(bm_scale, box, Kind::box)->RangeMultiplier(2)->Range(2, 256);
 BENCHMARK_CAPTURE(bm_scale, polygon, Kind::polygon)->RangeMultiplier(2)->Range(2, 256);
+// The coupled sector fragments the agenda as peeled polytopes: past 64 behaviours the linear
+// route holds more than the agenda cap of 100000 parts (docs/benchmarks.md).
 BENCHMARK_CAPTURE(bm_scale, coupled_polygon, Kind::coupled_polygon)
     ->RangeMultiplier(2)
-    ->Range(2, 256);
+    ->Range(2, 64);
 BENCHMARK_CAPTURE(bm_scale, coupled_linear, Kind::coupled_linear)
     ->RangeMultiplier(2)
-    ->Range(2, 256);
+    ->Range(2, 64);
 
 }  // namespace
