@@ -55,20 +55,6 @@ void Program::fill(CGAL::Quadratic_program<double>& lp) const {
   }
 }
 
-std::optional<std::vector<mpq_class>> Program::nearest(std::span<const double> target,
-                                                       std::span<const double> weight) const {
-  CGAL::Quadratic_program<double> qp(CGAL::SMALLER, true, 0, true, 0);
-  fill(qp);
-  for (std::size_t j = 0; j < vars_; ++j) {
-    const int col = static_cast<int>(j);
-    qp.set_d(col, col, 2 * weight[j]);  // the solver takes twice the quadratic form
-    qp.set_c(col, -2 * weight[j] * target[j]);
-  }
-  const auto s = CGAL::solve_quadratic_program(qp, Exact());
-  if (s.is_infeasible()) return std::nullopt;
-  return values(s);
-}
-
 std::optional<std::vector<mpq_class>> Program::solution(std::span<const double> c,
                                                         bool maximise) const {
   CGAL::Quadratic_program<double> lp(CGAL::SMALLER, true, 0, true, 0);

@@ -35,10 +35,6 @@ class Program {
   std::optional<mpq_class> optimum(std::span<const double> c, bool maximise) const;
   // A point where c x is optimal (a vertex), nullopt when infeasible.
   std::optional<std::vector<mpq_class>> solution(std::span<const double> c, bool maximise) const;
-  // The exact point minimising sum(weight[j] * (x[j] - target[j])^2), nullopt when infeasible
-  // (exact for the doubles the objective's coefficients round to).
-  std::optional<std::vector<mpq_class>> nearest(std::span<const double> target,
-                                                std::span<const double> weight) const;
 
  private:
   void fill(CGAL::Quadratic_program<double>& lp) const;

@@ -14,6 +14,8 @@ using namespace detail;
 
 namespace {
 
+constexpr double kSmallest = 0x1p-100, kLargest = 0x1p100;
+
 // The box the half-spaces are when each bounds one component at a bound that is a double
 // (b / a exact): unnamed sides at the domain's bounds; on a circle clamped to [min, max], the
 // seam's point stored as min. An empty box (some lo > hi) when they exclude each other; nullopt
@@ -67,6 +69,9 @@ LinearRestriction::LinearRestriction(std::shared_ptr<const Domain> domain,
       if (named[i]) throw InputError(fa, "component named twice");
       named[i] = true;
       if (!std::isfinite(value)) throw InputError(fa, "expected a finite coefficient");
+      // Exact arithmetic stays cheap on numbers of moderate exponent.
+      if (value != 0 && (std::fabs(value) < kSmallest || std::fabs(value) > kLargest))
+        throw InputError(fa, "a non-zero coefficient must have a magnitude in [2^-100, 2^100]");
       row[i] = value;
     }
     bool nonzero = false;
@@ -74,6 +79,8 @@ LinearRestriction::LinearRestriction(std::shared_ptr<const Domain> domain,
       nonzero = nonzero || v != 0;
     if (!nonzero) throw InputError(f + ".a", "expected a non-zero coefficient");
     if (!std::isfinite(halves[k].le)) throw InputError(f + ".le", "expected a finite bound");
+    if (std::fabs(halves[k].le) > kLargest * kLargest)
+      throw InputError(f + ".le", "the bound's magnitude must be at most 2^200");
     rows.push_back(std::move(row));
     bounds.push_back(halves[k].le);
   }

@@ -259,10 +259,12 @@ std::optional<Point> centre_of(const Domain& d, const Polytope& p) {
       double norm = 0;
       for (std::size_t j = 0; j < m; ++j) {
         row[j] = a[j];
-        const double t = a[j] * d[p.over[j]].width();
-        norm += t * t;
+        norm = std::hypot(norm, a[j] * d[p.over[j]].width());
       }
-      row[m] = std::sqrt(norm);
+      // A normal too large for doubles (coefficients near the overflow): no centre, the
+      // caller does without it.
+      if (!std::isfinite(norm)) return std::nullopt;
+      row[m] = norm;
       lp.row(row, p.b(static_cast<Eigen::Index>(i)));
     }
     std::vector<double> c(m + 1, 0.0);
@@ -314,19 +316,74 @@ std::vector<double> project_planar(const Domain& d, const Polytope& p,
   return out;
 }
 
-// The point of p nearest to x among doubles: the projection (exact, a quadratic program, over
-// three or more coupled components; in double precision onto the exact polygon over one or
-// two), rounded, or one of its neighbours an ulp away on the coupled components, or else the
-// held point nearest to it on the segment to p's centre (bisection).
+// The projection of `target` onto a part over three or more coupled components, in normalized
+// coordinates, in double precision: Dykstra's alternating projections onto the box and each
+// facet (each facet's normal scaled to its largest coefficient), a bounded number of sweeps.
+std::vector<double> project_dykstra(const Domain& d, const Polytope& p,
+                                    const std::vector<double>& target) {
+  const std::size_t m = p.over.size(), n = p.facets();
+  std::vector<double> w(m), x(m);
+  for (std::size_t j = 0; j < m; ++j) {
+    w[j] = d[p.over[j]].width();
+    x[j] = target[j] / w[j];
+  }
+  // Facets in normalized coordinates: (a_j w_j) y <= b, scaled by the largest |a_j w_j|.
+  std::vector<std::vector<double>> normal(n, std::vector<double>(m));
+  std::vector<double> bound(n), norm2(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto a = facet(p, i);
+    double big = 0;
+    for (std::size_t j = 0; j < m; ++j)
+      big = std::max(big, std::fabs(a[j]) * w[j]);
+    norm2[i] = 0;
+    for (std::size_t j = 0; j < m; ++j) {
+      normal[i][j] = a[j] / big * w[j];
+      norm2[i] += normal[i][j] * normal[i][j];
+    }
+    bound[i] = p.b(static_cast<Eigen::Index>(i)) / big;
+  }
+  std::vector<std::vector<double>> inc(n + 1, std::vector<double>(m, 0.0));
+  std::vector<double> y(m);
+  for (int sweep = 0; sweep < 200; ++sweep) {
+    double moved = 0;
+    for (std::size_t s = 0; s <= n; ++s) {
+      for (std::size_t j = 0; j < m; ++j)
+        y[j] = x[j] + inc[s][j];
+      std::vector<double> z = y;
+      if (s == n) {
+        for (std::size_t j = 0; j < m; ++j) {
+          const Interval& v = p.box[p.over[j]];
+          z[j] = std::clamp(y[j], v.lo / w[j], v.hi / w[j]);
+        }
+      } else if (std::isfinite(bound[s]) && norm2[s] > 0) {
+        double excess = -bound[s];
+        for (std::size_t j = 0; j < m; ++j)
+          excess += normal[s][j] * y[j];
+        if (excess > 0)
+          for (std::size_t j = 0; j < m; ++j)
+            z[j] = y[j] - excess / norm2[s] * normal[s][j];
+      }
+      for (std::size_t j = 0; j < m; ++j) {
+        inc[s][j] = y[j] - z[j];
+        moved = std::max(moved, std::fabs(z[j] - x[j]));
+        x[j] = z[j];
+      }
+    }
+    if (moved < 1e-15) break;
+  }
+  for (std::size_t j = 0; j < m; ++j)
+    x[j] *= w[j];
+  return x;
+}
+
+// The point of p nearest to x among doubles: the projection (in double precision onto the exact
+// polygon over one or two coupled components, by alternating projections over more), rounded,
+// or one of its neighbours an ulp away on the coupled components, or else the held point
+// nearest to it on the segment to p's centre (bisection).
 std::optional<Point> nearest_in(const Domain& d, const Polytope& p, const Point& x) {
   if (p.is_box()) return intervote::nearest(d, p.box, x);
   const Point base = intervote::nearest(d, p.box, x);  // the free components
   const std::size_t m = p.over.size();
-  std::vector<double> weight(m);
-  for (std::size_t j = 0; j < m; ++j) {
-    const double w = d[p.over[j]].width();
-    weight[j] = 1.0 / (w * w);
-  }
   // On a circle the nearest reading of x: itself or one period away.
   std::vector<std::size_t> circ;
   for (std::size_t j = 0; j < m; ++j)
@@ -345,7 +402,6 @@ std::optional<Point> nearest_in(const Domain& d, const Polytope& p, const Point&
       best_distance = dist;
     }
   };
-  const std::optional<Program> lp = m > 2 ? std::optional<Program>(program(p)) : std::nullopt;
   for (std::size_t code = 0; code < readings; ++code) {
     std::vector<double> target = restrict_to(p, x);
     std::size_t c = code;
@@ -354,11 +410,10 @@ std::optional<Point> nearest_in(const Domain& d, const Polytope& p, const Point&
       c /= 3;
     }
     Point rounded = base;
-    if (lp) {
-      const auto exact = lp->nearest(target, weight);
-      if (!exact) return std::nullopt;
+    if (m > 2) {
+      const std::vector<double> y = project_dykstra(d, p, target);
       for (std::size_t j = 0; j < m; ++j)
-        rounded[p.over[j]] = (*exact)[j].get_d();
+        rounded[p.over[j]] = y[j];
     } else {
       const std::vector<double> y = project_planar(d, p, target);
       for (std::size_t j = 0; j < m; ++j)

@@ -30,8 +30,9 @@ class LinearRestriction final : public Restriction {
   using Mode = RestrictionMode;
 
   // Throws InputError naming the field: `field[k].a.NAME` (an unknown component, or a
-  // coefficient that is not finite), `field[k].a` (no non-zero coefficient), `field[k].le` (a
-  // bound that is not finite), `field` (no half-space).
+  // coefficient that is not finite or, non-zero, of magnitude outside [2^-100, 2^100]),
+  // `field[k].a` (no non-zero coefficient), `field[k].le` (a bound that is not finite or of
+  // magnitude past 2^200), `field` (no half-space).
   LinearRestriction(std::shared_ptr<const Domain> domain, const std::vector<HalfSpace>& halves,
                     Mode mode, const std::string& field = "linear");
 
