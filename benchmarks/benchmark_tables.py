@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Markdown tables from the Google Benchmark JSON files benchmarks/run writes.
 
-    benchmark_tables.py DIR     (reads DIR/workload.json, DIR/scaling.json, DIR/solvers.json
+    benchmark_tables.py DIR     (reads DIR/workload.json, DIR/scaling.json, DIR/solvers.json, DIR/linear.json
                                  where present; prints markdown on standard output)
 
 Every ratio is between two figures of the same file, so of the same run. Times are the mean
@@ -106,18 +106,34 @@ def solvers(bm):
     print()
 
 
+def linear(bm):
+    print("### Linear restrictions and polygons as convex parts\n")
+    print("| benchmark | µs | × box | allocs | allocs × box | agenda |")
+    print("|---|---:|---:|---:|---:|---:|")
+    for n, b in bm.items():
+        parts = n.split("/")
+        base = bm.get("decide/" + parts[1] + "/sector/box") if n.startswith("decide") else None
+        ratio = f"{us(b) / us(base):.1f}" if base else ""
+        aratio = f"{b['allocs'] / base['allocs']:.1f}" if base and "allocs" in b else ""
+        agenda = f"{b['agenda']:.4g}" if "agenda" in b else ""
+        print(f"| `{n}` | {us(b):.2f} | {ratio} | {b.get('allocs', 0):.4g} | {aratio} | {agenda} |")
+    print()
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     d = sys.argv[1]
     found = False
-    for name, fn in (("workload", workload), ("scaling", scaling), ("solvers", solvers)):
+    for name, fn in (("workload", workload), ("scaling", scaling), ("solvers", solvers),
+                     ("linear", linear)):
         path = os.path.join(d, name + ".json")
         if os.path.exists(path):
             fn(load(path))
             found = True
     if not found:
-        sys.exit(f"benchmark_tables: no workload.json, scaling.json or solvers.json in {d}")
+        sys.exit(f"benchmark_tables: no workload.json, scaling.json, solvers.json or linear.json "
+                 f"in {d}")
 
 
 if __name__ == "__main__":

@@ -32,6 +32,7 @@ std::optional<Point> ChebyshevSelector::select(const SelectionContext& ctx, Rng&
   };
   for (const RegionPtr& cell : ctx.region.cells()) {
     const Box h = cell->hull();
+    if (const auto c = cell->centre()) consider(*c);  // a convex cell's deepest point
     consider(midpoint(d, h));
     for_each_grid_point(d, h, grid_, consider);
   }

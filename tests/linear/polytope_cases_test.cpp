@@ -178,6 +178,24 @@ TEST(LinearCases, SampleAndNearestLieInTheRegion) {
   EXPECT_NEAR((*n)[1], 0.3, 1e-15);
 }
 
+TEST(LinearCases, ChebyshevCentreOfATriangle) {
+  const auto d = plane(1, 1);
+  const RegionPtr r = apply(d, {{0, 1}, {0, 1}}, {{{{"x", 1}, {"y", 1}}, 1}}, Mode::keep);
+  // The right triangle with legs 1: its inscribed circle has radius (2 - sqrt 2) / 2, centred
+  // at (r, r).
+  const double radius = (2 - std::sqrt(2.0)) / 2;
+  const auto c = r->centre();
+  ASSERT_TRUE(c);
+  EXPECT_NEAR((*c)[0], radius, 1e-12);
+  EXPECT_NEAR((*c)[1], radius, 1e-12);
+  EXPECT_TRUE(r->contains(*c));
+  // Two parts: no single centre.
+  const RegionPtr two =
+      apply(plane(4, 1), {{0, 4}, {0, 1}},
+            {{{{"x", -1}, {"y", -1}}, -1}, {{{"x", 1}, {"y", 1}}, 2}}, Mode::forbid);
+  EXPECT_FALSE(two->centre());
+}
+
 TEST(LinearCases, ErrorsNameTheField) {
   const auto d = plane();
   auto make = [&](std::vector<HalfSpace> h) {
@@ -196,6 +214,9 @@ TEST(LinearCases, ErrorsNameTheField) {
   EXPECT_NE(message({{{{"x", 1}}, 1}, {{{"y", NAN}}, 1}}).find("r[1].a.y"), std::string::npos);
   EXPECT_NE(message({{{{"x", 1}}, INFINITY}}).find("r[0].le"), std::string::npos);
   EXPECT_NE(message({}).find("r"), std::string::npos);
+  EXPECT_NE(message({{{{"x", 1e31}}, 1}}).find("r[0].a.x"), std::string::npos);
+  EXPECT_NE(message({{{{"x", 1}, {"y", 1e-31}}, 1}}).find("2^-100"), std::string::npos);
+  EXPECT_NE(message({{{{"x", 1}}, 1e61}}).find("r[0].le"), std::string::npos);
 }
 
 }  // namespace

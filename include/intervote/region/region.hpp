@@ -83,6 +83,10 @@ class Region : public std::enable_shared_from_this<Region> {
   // undecided pieces); 0 for exact kinds.
   virtual std::size_t undecided() const { return 0; }
 
+  // The centre of the largest ball (in normalized distance) inside the set, when the kind can
+  // find it (a convex polytope: an exact linear program), rounded to a point contains() holds;
+  // nullopt otherwise. A capability the chebyshev selector uses.
+  virtual std::optional<Point> centre() const { return std::nullopt; }
   // A point drawn uniformly from the set, or nullopt if the kind cannot draw one. A point
   // returned is one contains() holds.
   virtual std::optional<Point> sample(Rng& rng) const = 0;

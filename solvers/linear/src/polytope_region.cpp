@@ -222,13 +222,14 @@ RegionPtr PolytopeRegion::forbid(const Box& r) const {
 namespace {
 
 // A double point inside p near its centre, nullopt when that point rounds out of p (a part
-// thinner than rounding). Over one or two coupled components the mean of its polygon's
-// vertices; otherwise its Chebyshev centre in normalized coordinates (the centre of the
-// largest ball inside it: an exact linear program with the facets' norms as doubles).
-std::optional<Point> centre_of(const Domain& d, const Polytope& p) {
+// thinner than rounding). Over one or two coupled components (unless `chebyshev`) the mean of
+// its polygon's vertices; otherwise its Chebyshev centre in normalized coordinates (the centre of
+// the largest ball inside it: an exact linear program with the facets' norms as doubles).
+std::optional<Point> centre_of(const Domain& d, const Polytope& p, bool chebyshev = false) {
   const std::size_t m = p.over.size();
   Point y = midpoint(d, p.box);
-  if (m <= 2) {
+  if (m == 0) return y;
+  if (m <= 2 && !chebyshev) {
     boost::container::small_vector<std::pair<double, double>, 8> v;
     Polygon2(p).approximate(v);
     if (v.empty()) return std::nullopt;
@@ -475,6 +476,11 @@ std::optional<Point> PolytopeRegion::nearest(const Point& x) const {
     }
   }
   return best;
+}
+
+std::optional<Point> PolytopeRegion::centre() const {
+  if (parts_.size() != 1) return std::nullopt;
+  return centre_of(domain(), parts_[0], /*chebyshev=*/true);
 }
 
 std::optional<Point> PolytopeRegion::sample(Rng& rng) const {

@@ -59,6 +59,9 @@ class PolytopeRegion final : public Region {
   Verdict classify(const Box& b) const override;
   RegionPtr keep(const Box& k) const override;
   RegionPtr forbid(const Box& r) const override;
+  // One part: its Chebyshev centre in normalized coordinates (an exact linear program, the
+  // facets' norms as doubles), rounded to a held point; several: nullopt.
+  std::optional<Point> centre() const override;
   // Uniform on the parts of highest dimension, drawn by rejection inside each part's hull (a
   // part too thin for that gives its point nearest to its hull's midpoint).
   std::optional<Point> sample(Rng& rng) const override;
