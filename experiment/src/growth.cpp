@@ -67,7 +67,10 @@ RestrictionPtr forbid_box(const std::shared_ptr<const Domain>& d, Box b) {
 //   polygon    the j-th is a band crossing the whole domain within the slab nested(j / 2) on x1
 //              (j even) or x2 (j odd), its waist narrowed by oblique edges: the polygon form
 //              of the interval slabs over two components, (k_1 + 1)(k_2 + 1) pieces;
-//   nonlinear  the interval slabs as predicates, abs(x_c - centre) <= half.
+//   nonlinear  the interval slabs as predicates, abs(x_c - centre) <= half;
+//   linear     the interval slabs tilted: lo + t x_{c+1} <= x_c <= hi - t + t x_{c+1} on
+//              c = j mod n, t a quarter of the slab nested(j / n)'s width, so the sheared slab
+//              stays within [lo, hi]: the interval shape's grid of pieces, none of them a box.
 RestrictionPtr adversarial(const std::shared_ptr<const Domain>& d, GrowthShape shape, std::size_t j,
                            const GrowthSolvers& solvers) {
   const std::size_t n = d->size();
@@ -109,6 +112,17 @@ RestrictionPtr adversarial(const std::shared_ptr<const Domain>& d, GrowthShape s
       text += number(half);
       return solvers.nonlinear(d, text);
     }
+    case GrowthShape::linear: {
+      const Interval v = nested(j / n);
+      const std::size_t c = j % n, next = (c + 1) % n;
+      const double t = (v.hi - v.lo) / 4;  // dyadic: every coefficient exact
+      std::vector<double> up(n, 0.0), down(n, 0.0);
+      up[c] = 1;  // x_c - t x_next <= hi - t
+      up[next] = -t;
+      down[c] = -1;  // -x_c + t x_next <= -lo
+      down[next] = t;
+      return solvers.linear(d, {{up, v.hi - t}, {down, -v.lo}});
+    }
   }
   return nullptr;
 }
@@ -118,7 +132,9 @@ RestrictionPtr adversarial(const std::shared_ptr<const Domain>& d, GrowthShape s
 //   box        centre in [0, 1]^n, half-widths in [0.02, 0.2];
 //   polygon    a triangle: three vertices uniform in a square of half-side r in [0.05, 0.25]
 //              around a centre in [0, 1]^2, redrawn while its area is under r^2 / 4;
-//   nonlinear  a ball: sum_c (x_c - centre_c)^2 <= r^2, centre in [0, 1]^n, r in [0.05, 0.25].
+//   nonlinear  a ball: sum_c (x_c - centre_c)^2 <= r^2, centre in [0, 1]^n, r in [0.05, 0.25];
+//   linear     a simplex around a centre in [0, 1]^n: n + 1 half-spaces a_k (x - centre) <= r,
+//              r in [0.05, 0.25], normals the corners of a regular-ish simplex turned at random.
 RestrictionPtr random_set(const std::shared_ptr<const Domain>& d, GrowthShape shape, Rng& rng,
                           const GrowthSolvers& solvers) {
   const std::size_t n = d->size();
@@ -164,6 +180,26 @@ RestrictionPtr random_set(const std::shared_ptr<const Domain>& d, GrowthShape sh
       const double r = rng.uniform(0.05, 0.25);
       return solvers.nonlinear(d, sum + " <= " + number(r * r));
     }
+    case GrowthShape::linear: {
+      std::vector<double> centre(n);
+      for (double& x : centre)
+        x = rng.uniform();
+      const double r = rng.uniform(0.05, 0.25);
+      // Normals e_c (c < n) and -(1, ..., 1), each perturbed: they span positively, so the
+      // polytope is bounded.
+      std::vector<GrowthHalfSpace> halves;
+      for (std::size_t k = 0; k <= n; ++k) {
+        GrowthHalfSpace h;
+        h.a.assign(n, 0.0);
+        for (std::size_t c = 0; c < n; ++c)
+          h.a[c] = (k == n ? -1.0 : (k == c ? 1.0 : 0.0)) + rng.uniform(-0.2, 0.2);
+        h.le = r;
+        for (std::size_t c = 0; c < n; ++c)
+          h.le += h.a[c] * centre[c];
+        halves.push_back(std::move(h));
+      }
+      return solvers.linear(d, halves);
+    }
   }
   return nullptr;
 }
@@ -174,6 +210,9 @@ std::string unavailable(GrowthShape shape, std::size_t components, const GrowthS
   if (shape == GrowthShape::nonlinear && !s.nonlinear)
     return "needs intervote::nlopt (nonlinear predicates)";
   if (shape == GrowthShape::polygon && components < 2) return "a polygon needs two components";
+  if (shape == GrowthShape::linear && !s.linear) return "needs intervote::linear";
+  if (shape == GrowthShape::linear && components < 2)
+    return "a coupled half-space needs two components";
   return {};
 }
 
@@ -274,7 +313,8 @@ std::vector<GrowthRow> run_growth(const GrowthOptions& options,
     for (GrowthPlacement placement : options.placements)
       for (std::size_t n : options.components)
         for (std::size_t repeat = 0; repeat < options.repeats; ++repeat) {
-          const bool solver = shape == GrowthShape::polygon || shape == GrowthShape::nonlinear;
+          const bool solver = shape == GrowthShape::polygon || shape == GrowthShape::nonlinear ||
+                              shape == GrowthShape::linear;
           const auto& counts = solver ? options.solver_restrictions : options.restrictions;
           const std::string why = unavailable(shape, n, options.solvers);
           std::vector<RestrictionPtr> series;

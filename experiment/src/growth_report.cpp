@@ -133,8 +133,9 @@ GrowthShape parse_growth_shape(std::string_view s, const std::string& field) {
   if (s == "box") return GrowthShape::box;
   if (s == "polygon") return GrowthShape::polygon;
   if (s == "nonlinear") return GrowthShape::nonlinear;
-  throw InputError(field,
-                   "unknown shape '" + std::string(s) + "' (interval, box, polygon, nonlinear)");
+  if (s == "linear") return GrowthShape::linear;
+  throw InputError(
+      field, "unknown shape '" + std::string(s) + "' (interval, box, polygon, nonlinear, linear)");
 }
 
 GrowthPlacement parse_growth_placement(std::string_view s, const std::string& field) {
@@ -153,6 +154,8 @@ std::string_view to_string(GrowthShape s) {
       return "polygon";
     case GrowthShape::nonlinear:
       return "nonlinear";
+    case GrowthShape::linear:
+      return "linear";
   }
   return "?";
 }

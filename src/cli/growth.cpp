@@ -67,8 +67,9 @@ std::vector<std::size_t> counts(const std::string& text, const std::string& fiel
   return out;
 }
 
-// The polygon and nonlinear shapes through the restriction kinds "polygon" and "where" of the
-// solvers this build has (builtin_registry()); a kind it lacks leaves its shape empty.
+// The polygon, nonlinear and linear shapes through the restriction kinds "polygon", "where"
+// and "linear" of the solvers this build has (builtin_registry()); a kind it lacks leaves its
+// shape empty.
 experiment::GrowthSolvers solvers() {
   experiment::GrowthSolvers s;
   const Registry& r = builtin_registry();
@@ -81,6 +82,18 @@ experiment::GrowthSolvers solvers() {
   if (const RestrictionKind* where = r.restrictions.find("where"))
     s.nonlinear = [where](const std::shared_ptr<const Domain>& d, const std::string& predicate) {
       return where->make(d, nlohmann::json(predicate), /*keep=*/false, "nonlinear");
+    };
+  if (const RestrictionKind* linear = r.restrictions.find("linear"))
+    s.linear = [linear](const std::shared_ptr<const Domain>& d,
+                        const std::vector<experiment::GrowthHalfSpace>& halves) {
+      nlohmann::json spec = nlohmann::json::array();
+      for (const experiment::GrowthHalfSpace& h : halves) {
+        nlohmann::json a = nlohmann::json::object();
+        for (std::size_t c = 0; c < h.a.size(); ++c)
+          if (h.a[c] != 0) a["x" + std::to_string(c + 1)] = h.a[c];
+        spec.push_back({{"a", a}, {"le", h.le}});
+      }
+      return linear->make(d, spec, /*keep=*/false, "linear");
     };
   return s;
 }
@@ -100,6 +113,8 @@ int run(const GrowthArgs& a) {
         throw InputError("shapes", "polygon needs intervote::cgal, which this build lacks");
       if (o.shapes.back() == experiment::GrowthShape::nonlinear && !o.solvers.nonlinear)
         throw InputError("shapes", "nonlinear needs intervote::nlopt, which this build lacks");
+      if (o.shapes.back() == experiment::GrowthShape::linear && !o.solvers.linear)
+        throw InputError("shapes", "linear needs intervote::linear, which this build lacks");
     }
   }
   if (!a.policies.empty()) {
@@ -149,15 +164,16 @@ Command add_growth(CLI::App& app) {
       "summary table (docs/benchmarks.md).");
   sub->add_option("--restrictions", a->restrictions,
                   "restriction counts k, a list or range, for every shape (default "
-                  "1,2,4,8,16,32,64,128,256 for interval and box, 1,2,4,8,16 for polygon and "
-                  "nonlinear, which cost 100-1000x a box per restriction)");
+                  "1,2,4,8,16,32,64,128,256 for interval and box, 1,2,4,8,16 for polygon, "
+                  "nonlinear and linear, which cost 10-1000x a box per restriction)");
   sub->add_option("--components", a->components,
                   "numbers of components n, e.g. 1..6 or 1,3 (default 1..3)");
   sub->add_option("--shapes", a->shapes,
                   "forbidden sets: interval (one component, Table 1), box (every component), "
                   "polygon (over x1, x2; the other components unrestricted; skipped for n = 1; "
-                  "needs intervote::cgal), nonlinear (a predicate; needs intervote::nlopt). "
-                  "Default all four (those this build lacks are skipped)");
+                  "needs intervote::cgal), nonlinear (a predicate; needs intervote::nlopt), "
+                  "linear (half-spaces coupling the components; skipped for n = 1; needs "
+                  "intervote::linear). Default all five (those this build lacks are skipped)");
   sub->add_option("--policies", a->policies,
                   "split policies: boxes, pieces, whole, best-piece (default all four)");
   sub->add_option("--placements", a->placements,

@@ -205,9 +205,12 @@ TEST(growth, ShapesWithoutTheirSolverAreSkipped) {
   o.policies = {SplitPolicy::pieces};
   o.placements = {GrowthPlacement::adversarial};
   const auto rows = run_growth(o);
-  ASSERT_EQ(rows.size(), 4u * 2);
+  ASSERT_EQ(rows.size(), 5u * 2);
   for (const GrowthRow& r : rows) {
-    if (r.c.shape == GrowthShape::polygon) {
+    if (r.c.shape == GrowthShape::linear) {
+      EXPECT_EQ(r.status, GrowthStatus::skipped);
+      EXPECT_NE(r.note.find("intervote::linear"), std::string::npos) << r.note;
+    } else if (r.c.shape == GrowthShape::polygon) {
       EXPECT_EQ(r.status, GrowthStatus::skipped);
       EXPECT_NE(r.note.find("intervote::cgal"), std::string::npos) << r.note;
     } else if (r.c.shape == GrowthShape::nonlinear) {
@@ -253,4 +256,5 @@ TEST(growth, BadOptionsNameTheOption) {
   EXPECT_THROW(parse_growth_shape("hexagon", "shapes"), InputError);
   EXPECT_THROW(parse_growth_placement("nested", "placements"), InputError);
   EXPECT_EQ(parse_growth_shape("nonlinear", "shapes"), GrowthShape::nonlinear);
+  EXPECT_EQ(parse_growth_shape("linear", "shapes"), GrowthShape::linear);
 }

@@ -23,8 +23,9 @@ namespace intervote::experiment {
 
 // The forbidden sets. interval: one component (the paper's Table 1, the others unrestricted);
 // box: every component; polygon: over x1 and x2, the other components unrestricted (needs
-// intervote::cgal and two components); nonlinear: a predicate string (needs intervote::nlopt).
-enum class GrowthShape { interval, box, polygon, nonlinear };
+// intervote::cgal and two components); nonlinear: a predicate string (needs intervote::nlopt);
+// linear: half-spaces coupling components (needs intervote::linear and two components).
+enum class GrowthShape { interval, box, polygon, nonlinear, linear };
 // random: seeded sizes and places. adversarial: nested sets, each strictly inside a gap the
 // earlier ones left, so that each one splits what it can (growth.cpp states what each shape
 // gives; the unit tests check the counts).
@@ -32,6 +33,11 @@ enum class GrowthPlacement { random, adversarial };
 
 // A forbidden polygon over (x1, x2), vertices counter-clockwise.
 using GrowthRing = std::vector<std::array<double, 2>>;
+// A half-space sum_c a[c] x_c <= le over the components x1 … xn.
+struct GrowthHalfSpace {
+  std::vector<double> a;
+  double le = 0;
+};
 
 // The restriction kinds the core does not have, supplied by a program that links the solvers.
 // Empty: those shapes are skipped.
@@ -40,6 +46,10 @@ struct GrowthSolvers {
   std::function<RestrictionPtr(const std::shared_ptr<const Domain>&, const GrowthRing&)> polygon;
   // A forbidden set {x : predicate} (intervote::nlopt::PredicateRestriction).
   std::function<RestrictionPtr(const std::shared_ptr<const Domain>&, const std::string&)> nonlinear;
+  // A forbidden conjunction of half-spaces (intervote::linear::LinearRestriction).
+  std::function<RestrictionPtr(const std::shared_ptr<const Domain>&,
+                               const std::vector<GrowthHalfSpace>&)>
+      linear;
 };
 
 // Peak heap of a case, from a program that counts its heap (the intervote program replaces
@@ -50,14 +60,15 @@ struct HeapMeter {
 };
 
 struct GrowthOptions {
-  // Restriction counts of the interval and box shapes, and of the polygon and nonlinear ones:
+  // Restriction counts of the interval and box shapes, and of the polygon, nonlinear and linear
+  // ones:
   // those cost 100 to 1000 times a box per restriction (docs/benchmarks.md), and a paving
   // refines every earlier cell under every restriction again, so k of them cost ~k^2.
   std::vector<std::size_t> restrictions{1, 2, 4, 8, 16, 32, 64, 128, 256};
   std::vector<std::size_t> solver_restrictions{1, 2, 4, 8, 16};
   std::vector<std::size_t> components{1, 2, 3};
   std::vector<GrowthShape> shapes{GrowthShape::interval, GrowthShape::box, GrowthShape::polygon,
-                                  GrowthShape::nonlinear};
+                                  GrowthShape::nonlinear, GrowthShape::linear};
   std::vector<SplitPolicy> policies{SplitPolicy::boxes, SplitPolicy::pieces, SplitPolicy::whole,
                                     SplitPolicy::best_piece};
   std::vector<GrowthPlacement> placements{GrowthPlacement::random, GrowthPlacement::adversarial};
