@@ -18,40 +18,55 @@ std::string outside_message(const Component& c) {
 }
 
 // Circular operations compute on an unrolled line, where an arc is an ordinary interval, but
-// each bound keeps the stored value it came from: results are written with those values, never
-// with a shifted one, so no rounding enters a bound. Comparisons of shifted values round
-// monotonically: they can only see two bounds less than an ulp of the period apart as touching.
+// each bound keeps the stored value it came from and the period it was moved by: results are
+// written with those values, never with a shifted one, so no rounding enters a bound, and bounds
+// are compared exactly through them (`past`). The rounded coordinate u only sizes the hull's gaps.
 struct Bound {
-  double u;  // coordinate on the unrolled line
-  double x;  // the stored value it stands for
+  double u;    // coordinate on the unrolled line: x + period * P, rounded
+  double x;    // the stored value it stands for
+  int period;  // whole periods x was moved up by
 };
 struct Span {
-  Bound lo, hi;  // lo.u <= hi.u
+  Bound lo, hi;  // hi not before lo
 };
 
 // v on the unrolled line, k periods up.
 Span unroll(const Component& c, const Interval& v, int k) {
   const double p = c.width(), shift = k * p;
-  // One rounding per bound: the end of an arc through the seam unrolled one period down is
-  // its stored value exactly, so a point there meets it ((hi + p) - p may round off hi).
-  const double hi = v.lo <= v.hi ? v.hi + shift : v.hi + (shift + p);
-  return {{v.lo + shift, v.lo}, {hi, v.hi}};
+  // One rounding per bound, in u only.
+  const bool through_seam = v.lo > v.hi;
+  const double hi = through_seam ? v.hi + (shift + p) : v.hi + shift;
+  return {{v.lo + shift, v.lo, k}, {hi, v.hi, through_seam ? k + 1 : k}};
 }
 
-// The stored arc from lo to hi: a point, the whole circle, or an arc with hi written as max
-// rather than min.
+// Whether a lies past b on the unrolled line, exactly. Comparing u instead would see an end a
+// hair past the seam (10 + 1e-226 rounds to 10 on [0, 10)) on the seam itself.
+bool past(const Component& c, const Bound& a, const Bound& b) {
+  if (a.period == b.period) return a.x > b.x;
+  // Stored values lie in [min, max]: one period up, only min is not past max below it.
+  if (a.period == b.period + 1) return !(a.x == c.min && b.x == c.max);
+  return a.period > b.period;
+}
+
+// b one period up.
+Bound up(const Component& c, const Bound& b) {
+  return {b.u + c.width(), b.x, b.period + 1};
+}
+
+// The stored arc from lo to hi (hi not before lo): a point, the whole circle, or an arc with hi
+// written as max rather than min.
 Interval stored(const Component& c, const Bound& lo, const Bound& hi) {
   const double l = lo.x == c.max ? c.min : lo.x;
-  if (lo.u == hi.u) return {l, l};
-  if (hi.u - lo.u >= c.width()) return whole(c);
+  if (!past(c, hi, lo)) return {l, l};
+  if (!past(c, up(c, lo), hi)) return whole(c);
   return {l, hi.x == c.min ? c.max : hi.x};
 }
 
-const Bound& lower_max(const Bound& a, const Bound& b) {
-  return a.u >= b.u ? a : b;
+const Bound& lower_max(const Component& c, const Bound& a, const Bound& b) {
+  return past(c, b, a) ? b : a;
 }
-const Bound& upper_min(const Bound& a, const Bound& b) {
-  return a.u <= b.u ? a : b;
+const Bound& upper_min(const Component& c, const Bound& a, const Bound& b) {
+  return past(c, a, b) ? b : a;
 }
 
 bool is_whole(const Component& c, const Interval& v) {
@@ -143,9 +158,9 @@ void intersection(const Component& c, const Interval& a, const Interval& v, Inte
   const Span s = unroll(c, a, 0);
   for (int k = -1; k <= 1; ++k) {
     const Span t = unroll(c, v, k);
-    const Bound& lo = lower_max(s.lo, t.lo);
-    const Bound& hi = upper_min(s.hi, t.hi);
-    if (lo.u <= hi.u) out.push_back(stored(c, lo, hi));
+    const Bound& lo = lower_max(c, s.lo, t.lo);
+    const Bound& hi = upper_min(c, s.hi, t.hi);
+    if (!past(c, lo, hi)) out.push_back(stored(c, lo, hi));
   }
 }
 
@@ -170,7 +185,7 @@ void difference(const Component& c, const Interval& a, const Interval& v, Interv
   if (is_whole(c, a)) {
     // The whole circle minus an arc is the complementary arc (one piece, through the seam).
     const Span t = unroll(c, v, 0);
-    outside.push_back(stored(c, t.hi, {t.lo.u + c.width(), t.lo.x}));
+    outside.push_back(stored(c, t.hi, up(c, t.lo)));
     return;
   }
   // Subtract v's copies one period apart from a on the unrolled line.
@@ -179,12 +194,12 @@ void difference(const Component& c, const Interval& a, const Interval& v, Interv
     const Span t = unroll(c, v, k);
     next.clear();
     for (const Span& s : parts) {
-      if (t.hi.u < s.lo.u || t.lo.u > s.hi.u) {
+      if (past(c, s.lo, t.hi) || past(c, t.lo, s.hi)) {
         next.push_back(s);
         continue;
       }
-      if (s.lo.u < t.lo.u) next.push_back({s.lo, t.lo});
-      if (s.hi.u > t.hi.u) next.push_back({t.hi, s.hi});
+      if (past(c, t.lo, s.lo)) next.push_back({s.lo, t.lo});
+      if (past(c, s.hi, t.hi)) next.push_back({t.hi, s.hi});
     }
     parts = next;
   }
@@ -207,22 +222,22 @@ Interval hull(const Component& c, std::span<const Interval> parts) {
     if (is_whole(c, s)) return whole(c);
     arcs.push_back(unroll(c, s, 0));
   }
-  std::sort(arcs.begin(), arcs.end(), [](const Span& x, const Span& y) {
-    return x.lo.u < y.lo.u || (x.lo.u == y.lo.u && x.hi.u < y.hi.u);
+  std::sort(arcs.begin(), arcs.end(), [&](const Span& x, const Span& y) {
+    return past(c, y.lo, x.lo) || (!past(c, x.lo, y.lo) && past(c, y.hi, x.hi));
   });
   // Merge overlapping arcs on the unrolled line starting at the first lo.
   boost::container::small_vector<Span, 32> merged;
   for (const Span& s : arcs) {
-    if (!merged.empty() && s.lo.u <= merged.back().hi.u) {
-      if (s.hi.u > merged.back().hi.u) merged.back().hi = s.hi;
+    if (!merged.empty() && !past(c, s.lo, merged.back().hi)) {
+      if (past(c, s.hi, merged.back().hi)) merged.back().hi = s.hi;
     } else {
       merged.push_back(s);
     }
   }
   // The last merged arc may wrap onto the first ones.
-  while (merged.size() > 1 && merged.back().hi.u >= merged.front().lo.u + p) {
-    const Bound first_hi{merged.front().hi.u + p, merged.front().hi.x};
-    if (first_hi.u > merged.back().hi.u) merged.back().hi = first_hi;
+  while (merged.size() > 1 && !past(c, up(c, merged.front().lo), merged.back().hi)) {
+    const Bound first_hi = up(c, merged.front().hi);
+    if (past(c, first_hi, merged.back().hi)) merged.back().hi = first_hi;
     merged.erase(merged.begin());
   }
   if (merged.size() == 1) return stored(c, merged.front().lo, merged.front().hi);
@@ -241,8 +256,10 @@ Interval hull(const Component& c, std::span<const Interval> parts) {
   if (best_gap <= 0) return whole(c);
   const Span& first = merged[(best + 1) % merged.size()];
   const Span& last = merged[best];
-  // From the arc after the gap all the way round to the arc before it.
-  return stored(c, first.lo, {first.lo.u + p - best_gap, last.hi.x});
+  // From the arc after the gap all the way round to the arc before it (a period up, unless the
+  // gap is the one back to the first arc).
+  const int turn = best + 1 < merged.size() ? 1 : 0;
+  return stored(c, first.lo, {first.lo.u + p - best_gap, last.hi.x, last.hi.period + turn});
 }
 
 }  // namespace intervote

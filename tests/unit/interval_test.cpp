@@ -6,6 +6,9 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
+#include <span>
+#include <vector>
 
 #include "intervote/error.hpp"
 #include "intervote/geometry/interval.hpp"
@@ -368,6 +371,23 @@ TEST(LinearIntersection, Cases) {
   EXPECT_TRUE(meet(kX, {2, 8}, {9, 12}).empty());
 }
 
+TEST(CircleDifference, HairsPastTheSeamAreKept) {
+  // On [0, 10), 10 + 1e-300 rounds to 10: bounds a hair past the seam are compared exactly.
+  const Component c{"c", 0, 10, true};
+  // The circle minus [0, 1e-300] is [1e-300, 10], not the whole circle.
+  EXPECT_EQ(diff(c, {0, 10}, {0, 1e-300}).outside, (Intervals{{1e-300, 10}}));
+  // [5, 1e-300] minus [0, 1e-310] keeps [1e-310, 1e-300] past the seam.
+  const Split s = diff(c, {5, 1e-300}, {0, 1e-310});
+  EXPECT_EQ(s.outside, (Intervals{{1e-310, 1e-300}, {5, 10}}));
+  EXPECT_EQ(s.inside, (Intervals{{0, 1e-310}}));
+}
+
+TEST(CircleIntersection, HairPastTheSeamIsAnArcNotAPoint) {
+  const Component c{"c", 0, 10, true};
+  EXPECT_EQ(meet(c, {5, 1e-300}, {0, 1e-300}), (Intervals{{0, 1e-300}}));
+  EXPECT_EQ(meet(c, {0, 1e-300}, {5, 1e-300}), (Intervals{{0, 1e-300}}));
+}
+
 // ---- hull ---------------------------------------------------------------------------------------
 
 TEST(Hull, ArcsEitherSideOfTheSeam) {
@@ -409,6 +429,42 @@ TEST(Hull, CoveringArcsGiveTheWholeCircle) {
   EXPECT_EQ(intervote::hull(kHeading, {{0, 200}, {150, 10}}), (Interval{0, 360}));
   EXPECT_EQ(intervote::width(kHeading, intervote::hull(kHeading, {{0, 200}, {150, 10}})), 360);
   EXPECT_EQ(intervote::hull(kHeading, {{10, 20}, {0, 360}}), (Interval{0, 360}));
+}
+
+TEST(Hull, EndAHairPastTheSeamStaysInTheHull) {
+  // On [0, 10): 10 + 1e-226 rounds to 10, yet [0, 1e-226] reaches past [5.625, 10]'s end at
+  // the seam, so the hull runs through the seam to 1e-226 (a polygon region's hull lost it).
+  const Component c{"c", 0, 10, true};
+  EXPECT_EQ(intervote::hull(c, {{5.625, 10}, {0, 1e-226}}), (Interval{5.625, 1e-226}));
+  EXPECT_EQ(intervote::hull(c, {{0, 1e-226}, {5.625, 10}}), (Interval{5.625, 1e-226}));
+  // Two arcs from before the seam, one ending on it and one a hair past it, in either order.
+  EXPECT_EQ(intervote::hull(c, {{5, 10}, {6, 1e-300}}), (Interval{5, 1e-300}));
+  EXPECT_EQ(intervote::hull(c, {{6, 1e-300}, {5, 10}}), (Interval{5, 1e-300}));
+  // The arc through the seam that starts first ends a hair later than the one after it.
+  EXPECT_EQ(intervote::hull(c, {{5, 1e-300}, {6, 1e-310}}), (Interval{5, 1e-300}));
+  // 0 and 10 are one point: nothing past the seam.
+  EXPECT_EQ(intervote::hull(c, {{5.625, 10}, {0, 0}}), (Interval{5.625, 10}));
+}
+
+TEST(Hull, HoldsEveryEndNearTheSeam) {
+  // Random arcs whose ends lie hairs either side of the seam (finer than an ulp of max near min):
+  // the hull holds both ends of every part.
+  const Component c{"c", 0, 10, true};
+  const double ends[] = {0, 1e-300, 1e-17, 5, 10 - 1e-15, 10};
+  std::mt19937_64 rng(11);
+  auto pick = [&](std::size_t n) { return ends[rng() % n]; };
+  for (int n = 0; n < 2000; ++n) {
+    std::vector<Interval> parts(1 + rng() % 4);
+    for (Interval& v : parts) {
+      const double a = pick(5), b = pick(6);  // lo is never max
+      v = a == b ? Interval{a, a} : Interval{a, b == 0 ? 10 : b};
+    }
+    const Interval h = intervote::hull(c, std::span<const Interval>(parts));
+    for (const Interval& v : parts) {
+      EXPECT_TRUE(intervote::contains(c, h, v.lo)) << n;
+      EXPECT_TRUE(intervote::contains(c, h, v.hi)) << n;
+    }
+  }
 }
 
 TEST(Hull, Linear) {

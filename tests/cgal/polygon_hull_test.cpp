@@ -1,0 +1,56 @@
+// Hulls of polygon regions whose parts meet across a seam: the hull holds every point the region
+// holds, its samples included, even a part a hair past the seam.
+
+#include <gtest/gtest.h>
+
+#include "cgal_support.hpp"
+#include "intervote/random.hpp"
+#include "intervote/restriction/restriction.hpp"
+
+namespace {
+
+using namespace ivcgal;
+using Mode = PolygonRestriction::Mode;
+
+TEST(PolygonHull, PartAHairPastTheSeamIsInTheHull) {
+  // A fuzzing finding. Over (c1, c0), c0 circular on [0, 10]: the outer ring P1 P2 P3 and the
+  // hole P1 Q2 Q3 share P1 = (-15.75, -4.375); P3 = (-15.25, 1.09e-303) and Q3 = (-15.25, 2e-226)
+  // are a hair apart, and the hole lies above its edge Q3 P1, the outer ring's interior above
+  // P3 P1. What is kept is the sliver between those edges: c1 in [-15.75, -15.25], c0 from
+  // -4.375 (5.625 on the circle) through the seam to at most 2e-226. 10 + 1e-226 rounds to 10,
+  // and the hull kept c0 = [5.625, 10]: P3, which the region holds and sample() returns, was
+  // outside it.
+  const auto d = std::make_shared<const Domain>(
+      std::vector<Component>{{"c0", 0, 10, true}, {"c1", -16, -15, true}});
+  const double tip = 1.0938463305820285e-303, hair = 1.9947980093491538e-226;
+  const auto k = std::make_shared<PolygonRestriction>(
+      d, std::array<std::string, 2>{"c1", "c0"},
+      Ring{{-15.75, -4.375}, {-15.625, 3.75}, {-15.25, tip}},
+      std::vector<Ring>{{{-15.75, -4.375}, {-15.625, 13.75}, {-15.25, hair}}}, Mode::keep);
+  const RegionPtr r = k->apply(std::make_shared<BoxRegion>(d, Box{{0, 10}, {-16, -15}}));
+  ASSERT_FALSE(r->empty());
+  // P3 is not in the hole (the hole meets c1 = -15.25 only at Q3).
+  const Point vertex{tip, -15.25};
+  ASSERT_TRUE(r->contains(vertex));
+  const Box h = r->hull();
+  EXPECT_TRUE(intervote::contains(*d, h, vertex));
+  // From P1 (5.625 on the circle) through the seam to the sliver's end, before Q3.
+  EXPECT_EQ(h[0].lo, 5.625);
+  EXPECT_GT(h[0].hi, tip);
+  EXPECT_LE(h[0].hi, hair);
+  EXPECT_EQ(h[1], (Interval{-15.75, -15.25}));
+  for (const RegionPtr& p : r->pieces()) {
+    if (p->contains(vertex)) {
+      EXPECT_TRUE(intervote::contains(*d, p->hull(), vertex));
+    }
+  }
+  intervote::Rng rng(32);
+  for (int n = 0; n < 20; ++n) {
+    const auto x = r->sample(rng);
+    ASSERT_TRUE(x);
+    EXPECT_TRUE(r->contains(*x));
+    EXPECT_TRUE(intervote::contains(*d, h, *x)) << describe(*x);
+  }
+}
+
+}  // namespace
