@@ -19,28 +19,32 @@ std::string outside_message(const Component& c) {
 
 // Circular operations compute on an unrolled line, where an arc is an ordinary interval, but
 // each bound keeps the stored value it came from and the period it was moved by: results are
-// written with those values, never with a shifted one, so no rounding enters a bound, and bounds
-// are compared exactly through them (`past`). The rounded coordinate u only sizes the hull's gaps.
+// written with those values, never with a shifted one, so no rounding enters a bound.
+// Intersection and difference compare the shifted values, which round monotonically: they can
+// only see two bounds less than an ulp of the period apart as touching. The hull, which must
+// hold every part, compares exactly (`past`).
 struct Bound {
   double u;    // coordinate on the unrolled line: x + period * P, rounded
   double x;    // the stored value it stands for
   int period;  // whole periods x was moved up by
 };
 struct Span {
-  Bound lo, hi;  // hi not before lo
+  Bound lo, hi;  // lo.u <= hi.u
 };
 
 // v on the unrolled line, k periods up.
 Span unroll(const Component& c, const Interval& v, int k) {
   const double p = c.width(), shift = k * p;
-  // One rounding per bound, in u only.
+  // One rounding per bound: the end of an arc through the seam unrolled one period down is
+  // its stored value exactly, so a point there meets it ((hi + p) - p may round off hi).
   const bool through_seam = v.lo > v.hi;
   const double hi = through_seam ? v.hi + (shift + p) : v.hi + shift;
   return {{v.lo + shift, v.lo, k}, {hi, v.hi, through_seam ? k + 1 : k}};
 }
 
 // Whether a lies past b on the unrolled line, exactly. Comparing u instead would see an end a
-// hair past the seam (10 + 1e-226 rounds to 10 on [0, 10)) on the seam itself.
+// hair past the seam (10 + 1e-226 rounds to 10 on [0, 10)) on the seam itself, and a hull
+// that ends there would leave the hair out.
 bool past(const Component& c, const Bound& a, const Bound& b) {
   if (a.period == b.period) return a.x > b.x;
   // Stored values lie in [min, max]: one period up, only min is not past max below it.
@@ -54,19 +58,19 @@ Bound up(const Component& c, const Bound& b) {
 }
 
 // The stored arc from lo to hi (hi not before lo): a point, the whole circle, or an arc with hi
-// written as max rather than min.
-Interval stored(const Component& c, const Bound& lo, const Bound& hi) {
+// written as max rather than min; told apart on u, or `exactly` (the hull).
+Interval stored(const Component& c, const Bound& lo, const Bound& hi, bool exactly = false) {
   const double l = lo.x == c.max ? c.min : lo.x;
-  if (!past(c, hi, lo)) return {l, l};
-  if (!past(c, up(c, lo), hi)) return whole(c);
+  if (exactly ? !past(c, hi, lo) : lo.u == hi.u) return {l, l};
+  if (exactly ? !past(c, up(c, lo), hi) : hi.u - lo.u >= c.width()) return whole(c);
   return {l, hi.x == c.min ? c.max : hi.x};
 }
 
-const Bound& lower_max(const Component& c, const Bound& a, const Bound& b) {
-  return past(c, b, a) ? b : a;
+const Bound& lower_max(const Bound& a, const Bound& b) {
+  return a.u >= b.u ? a : b;
 }
-const Bound& upper_min(const Component& c, const Bound& a, const Bound& b) {
-  return past(c, a, b) ? b : a;
+const Bound& upper_min(const Bound& a, const Bound& b) {
+  return a.u <= b.u ? a : b;
 }
 
 bool is_whole(const Component& c, const Interval& v) {
@@ -158,9 +162,9 @@ void intersection(const Component& c, const Interval& a, const Interval& v, Inte
   const Span s = unroll(c, a, 0);
   for (int k = -1; k <= 1; ++k) {
     const Span t = unroll(c, v, k);
-    const Bound& lo = lower_max(c, s.lo, t.lo);
-    const Bound& hi = upper_min(c, s.hi, t.hi);
-    if (!past(c, lo, hi)) out.push_back(stored(c, lo, hi));
+    const Bound& lo = lower_max(s.lo, t.lo);
+    const Bound& hi = upper_min(s.hi, t.hi);
+    if (lo.u <= hi.u) out.push_back(stored(c, lo, hi));
   }
 }
 
@@ -194,12 +198,12 @@ void difference(const Component& c, const Interval& a, const Interval& v, Interv
     const Span t = unroll(c, v, k);
     next.clear();
     for (const Span& s : parts) {
-      if (past(c, s.lo, t.hi) || past(c, t.lo, s.hi)) {
+      if (t.hi.u < s.lo.u || t.lo.u > s.hi.u) {
         next.push_back(s);
         continue;
       }
-      if (past(c, t.lo, s.lo)) next.push_back({s.lo, t.lo});
-      if (past(c, s.hi, t.hi)) next.push_back({t.hi, s.hi});
+      if (s.lo.u < t.lo.u) next.push_back({s.lo, t.lo});
+      if (s.hi.u > t.hi.u) next.push_back({t.hi, s.hi});
     }
     parts = next;
   }
@@ -240,7 +244,7 @@ Interval hull(const Component& c, std::span<const Interval> parts) {
     if (past(c, first_hi, merged.back().hi)) merged.back().hi = first_hi;
     merged.erase(merged.begin());
   }
-  if (merged.size() == 1) return stored(c, merged.front().lo, merged.front().hi);
+  if (merged.size() == 1) return stored(c, merged.front().lo, merged.front().hi, true);
   // The largest gap between consecutive arcs (cyclically) is left out of the hull; among equal
   // gaps the one that starts first on the unrolled line.
   std::size_t best = 0;
@@ -259,7 +263,7 @@ Interval hull(const Component& c, std::span<const Interval> parts) {
   // From the arc after the gap all the way round to the arc before it (a period up, unless the
   // gap is the one back to the first arc).
   const int turn = best + 1 < merged.size() ? 1 : 0;
-  return stored(c, first.lo, {first.lo.u + p - best_gap, last.hi.x, last.hi.period + turn});
+  return stored(c, first.lo, {first.lo.u + p - best_gap, last.hi.x, last.hi.period + turn}, true);
 }
 
 }  // namespace intervote

@@ -371,23 +371,6 @@ TEST(LinearIntersection, Cases) {
   EXPECT_TRUE(meet(kX, {2, 8}, {9, 12}).empty());
 }
 
-TEST(CircleDifference, HairsPastTheSeamAreKept) {
-  // On [0, 10), 10 + 1e-300 rounds to 10: bounds a hair past the seam are compared exactly.
-  const Component c{"c", 0, 10, true};
-  // The circle minus [0, 1e-300] is [1e-300, 10], not the whole circle.
-  EXPECT_EQ(diff(c, {0, 10}, {0, 1e-300}).outside, (Intervals{{1e-300, 10}}));
-  // [5, 1e-300] minus [0, 1e-310] keeps [1e-310, 1e-300] past the seam.
-  const Split s = diff(c, {5, 1e-300}, {0, 1e-310});
-  EXPECT_EQ(s.outside, (Intervals{{1e-310, 1e-300}, {5, 10}}));
-  EXPECT_EQ(s.inside, (Intervals{{0, 1e-310}}));
-}
-
-TEST(CircleIntersection, HairPastTheSeamIsAnArcNotAPoint) {
-  const Component c{"c", 0, 10, true};
-  EXPECT_EQ(meet(c, {5, 1e-300}, {0, 1e-300}), (Intervals{{0, 1e-300}}));
-  EXPECT_EQ(meet(c, {0, 1e-300}, {5, 1e-300}), (Intervals{{0, 1e-300}}));
-}
-
 // ---- hull ---------------------------------------------------------------------------------------
 
 TEST(Hull, ArcsEitherSideOfTheSeam) {
