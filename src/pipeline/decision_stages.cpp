@@ -119,21 +119,25 @@ void split_parts(const Domain& d, SplitPolicy split, const RestrictedCandidate& 
       split == SplitPolicy::whole
           ? 1
           : label_connected(
-                all.size(),
-                [&](std::size_t i, std::size_t j) { return intersects(d, all[i], all[j]); },
-                s.label);
+                d, all, [](std::size_t, std::size_t) { return true; }, s.label, s.sweep);
   if (groups == 1) {
     s.parts.push_back({nullptr, all});
     return;
   }
-  s.grouped.clear();
-  s.starts.clear();
-  for (std::size_t g = 0; g < groups; ++g) {
-    s.starts.push_back(s.grouped.size());
-    for (std::size_t i = 0; i < all.size(); ++i)
-      if (s.label[i] == g) s.grouped.push_back(all[i]);
-  }
-  s.starts.push_back(s.grouped.size());
+  // The boxes group by group, each group in box order: a counting sort on the labels (one pass
+  // per group would be quadratic when every box is its own piece).
+  s.starts.assign(groups + 1, 0);
+  for (std::size_t i = 0; i < all.size(); ++i)
+    ++s.starts[s.label[i] + 1];
+  for (std::size_t g = 0; g < groups; ++g)
+    s.starts[g + 1] += s.starts[g];
+  s.grouped.resize(all.size());
+  for (std::size_t i = 0; i < all.size(); ++i)
+    s.grouped[s.starts[s.label[i]]++] = all[i];
+  // Each start has moved on to the next group's: back by one group.
+  for (std::size_t g = groups; g > 0; --g)
+    s.starts[g] = s.starts[g - 1];
+  s.starts[0] = 0;
   for (std::size_t g = 0; g < groups; ++g)
     s.parts.push_back({nullptr, std::span<const Box>(s.grouped.data() + s.starts[g],
                                                      s.starts[g + 1] - s.starts[g])});

@@ -19,6 +19,7 @@ void Workspace::release() {
   if (s.order.capacity() > kKeep) s.order = {};
   if (s.parts.capacity() > kKeep) s.parts = {};
   if (s.hulls.capacity() > kKeep) s.hulls = {};
+  if (s.sweep.ends.capacity() > 2 * kKeep) s.sweep = PairSweep{};
   if (group_of.capacity() > kKeep) group_of = {};
   if (proposed.candidates.capacity() > kKeep) proposed = Proposals{};
 }

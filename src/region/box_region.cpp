@@ -33,10 +33,9 @@ double BoxRegion::measure() const {
 
 RegionList BoxRegion::pieces() const {
   if (boxes_.size() == 1) return cells();
-  // Closed boxes that share a point belong to one connected piece.
-  const auto groups = connected_groups(boxes_.size(), [&](std::size_t i, std::size_t j) {
-    return intersects(domain(), boxes_[i], boxes_[j]);
-  });
+  // Closed boxes that share a point belong to one connected piece: each box is its own hull.
+  const auto groups =
+      connected_groups(domain(), as_span(boxes_), [](std::size_t, std::size_t) { return true; });
   // One piece: the region itself (its boxes are already in canonical order).
   if (groups.size() == 1)
     if (RegionPtr self = shared_self()) return {self};

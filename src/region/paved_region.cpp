@@ -401,9 +401,12 @@ void PavedRegion::split_into_pieces() {
   // Cells whose closed boxes share a point are one piece (as for a union of boxes).
   const Domain& d = domain();
   std::vector<std::vector<Cell>> groups;
-  for (const auto& g : connected_groups(cells_.size(), [&](std::size_t i, std::size_t j) {
-         return intersects(d, cells_[i].box, cells_[j].box);
-       })) {
+  std::vector<Box> cell_boxes;  // each cell its own hull
+  cell_boxes.reserve(cells_.size());
+  for (const Cell& c : cells_)
+    cell_boxes.push_back(c.box);
+  for (const auto& g :
+       connected_groups(d, cell_boxes, [](std::size_t, std::size_t) { return true; })) {
     groups.emplace_back();
     for (std::size_t i : g)
       groups.back().push_back(cells_[i]);

@@ -9,6 +9,7 @@
 #include "intervote/geometry/box.hpp"
 #include "intervote/pipeline/decision.hpp"
 #include "intervote/pipeline/propose.hpp"
+#include "intervote/region/connected.hpp"
 #include "intervote/region/region.hpp"
 
 namespace intervote {
@@ -41,7 +42,8 @@ struct Part {
 
 // The summary phase's buffers.
 struct SummaryBuffers {
-  boost::container::small_vector<std::size_t, 16> label;  // connected group of each box
+  PartLabels label;                                       // connected group of each box
+  PairSweep sweep;                                        // the grouping's sweep
   BoxList grouped;                                        // a candidate's boxes, group by group
   boost::container::small_vector<std::size_t, 9> starts;  // where each group starts in it
   std::vector<Part> parts;                                // one candidate's parts

@@ -108,9 +108,15 @@ RegionList PolygonRegion::pieces() const {
   std::vector<Atom> atoms;
   atoms_of(*this, atoms);
   if (atoms.empty()) return {};
-  // Closed parts that share a point are one piece, as BoxRegion does for boxes.
-  const auto groups = connected_groups(
-      atoms.size(), [&](std::size_t i, std::size_t j) { return touch(*this, atoms[i], atoms[j]); });
+  if (atoms.size() == 1)
+    if (RegionPtr self = shared_self()) return {self};
+  // Closed parts that share a point are one piece, as BoxRegion does for boxes; only parts
+  // whose hulls meet are compared exactly (part_hulls lists them in the order of the atoms).
+  std::vector<Box> hulls;
+  detail::part_hulls(*this, hulls);
+  const auto groups = connected_groups(domain(), hulls, [&](std::size_t i, std::size_t j) {
+    return touch(*this, atoms[i], atoms[j]);
+  });
   if (groups.size() == 1)
     if (RegionPtr self = shared_self()) return {self};
   std::vector<std::vector<Atom>> members;

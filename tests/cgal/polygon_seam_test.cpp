@@ -1,5 +1,5 @@
-// Hulls of polygon regions whose parts meet across a seam: the hull holds every point the region
-// holds, its samples included, even a part a hair past the seam.
+// Polygon regions whose parts meet across a seam: the hull holds every point the region holds,
+// its samples included, even a part a hair past the seam; pieces join parts across it.
 
 #include <gtest/gtest.h>
 
@@ -51,6 +51,32 @@ TEST(PolygonHull, PartAHairPastTheSeamIsInTheHull) {
     EXPECT_TRUE(r->contains(*x));
     EXPECT_TRUE(intervote::contains(*d, h, *x)) << describe(*x);
   }
+}
+
+TEST(PolygonPieces, ManyPartsJoinAcrossTheSeam) {
+  // Boxes x in [0, 1] times heading [9k, 9k + 4] (k = 1..38) and [350, 2], which the band cuts
+  // into two rectangles that meet only at heading 360 = 0: 40 polygons, enough for the sweep,
+  // which runs over the heading (every pair overlaps on x). No two boxes meet: 39 pieces, each
+  // box's own, in canonical order (by heading's lower bound).
+  const auto d = std::make_shared<const Domain>(
+      std::vector<Component>{{"x", 0, 1, false}, {"heading", 0, 360, true}});
+  std::vector<Box> boxes{{{0, 1}, {350, 2}}}, expected;
+  for (int k = 1; k <= 38; ++k)
+    boxes.push_back({{0, 1}, {9.0 * k, 9.0 * k + 4}});
+  expected.assign(boxes.begin() + 1, boxes.end());
+  expected.push_back(boxes.front());
+  const auto r = PolygonRegion::from_boxes(d, intervote::cgal::Plane(*d, 0, 1), boxes);
+  ASSERT_EQ(r->size(), 40u);
+  std::vector<Box> hulls;
+  for (const RegionPtr& p : r->pieces())
+    hulls.push_back(p->hull());
+  EXPECT_EQ(hulls, expected);
+  // [2, 9] joins [350, 2] (at 2) and [9, 13] (at 9): 38 pieces, that one last.
+  boxes.push_back({{0, 1}, {2, 9}});
+  const auto joined = PolygonRegion::from_boxes(d, intervote::cgal::Plane(*d, 0, 1), boxes);
+  const intervote::RegionList pieces = joined->pieces();
+  ASSERT_EQ(pieces.size(), 38u);
+  EXPECT_EQ(pieces.back()->hull(), (Box{{0, 1}, {350, 13}}));
 }
 
 }  // namespace
