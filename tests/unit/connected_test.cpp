@@ -28,6 +28,7 @@ const auto kAlways = [](std::size_t, std::size_t) { return true; };
 // enough for the sweep.
 std::vector<Box> arcs_and(Interval last) {
   std::vector<Box> hulls;
+  hulls.reserve(41);
   for (int k = 0; k < 40; ++k)
     hulls.push_back({{9.0 * k, 9.0 * k + 4}});
   hulls.push_back({last});
