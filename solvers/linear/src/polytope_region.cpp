@@ -135,10 +135,11 @@ double PolytopeRegion::measure() const {
 RegionList PolytopeRegion::pieces() const {
   if (parts_.size() == 1) return cells();
   const std::vector<Box>& hulls = part_hulls();
-  // Closed parts that share a point are one piece: hulls first, an exact program after.
-  const auto groups = connected_groups(parts_.size(), [&](std::size_t i, std::size_t j) {
-    return intersects(domain(), hulls[i], hulls[j]) && touch(domain(), parts_[i], parts_[j]);
-  });
+  // Closed parts that share a point are one piece: pairs whose hulls meet (a sweep), then the
+  // exact test.
+  const auto groups = connected_groups(
+      domain(), std::span<const Box>(hulls),
+      [&](std::size_t i, std::size_t j) { return touch(domain(), parts_[i], parts_[j]); });
   if (groups.size() == 1)
     if (RegionPtr self = shared_self()) return {self};
   RegionList out;
