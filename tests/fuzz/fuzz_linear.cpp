@@ -58,6 +58,7 @@ double coefficient(Bytes& in) {
 
 struct Case {
   std::shared_ptr<const Domain> domain;
+  std::vector<std::string> text;  // what the restrictions are, for describe()
   Box box;
   bool box_has_a_point = false;
   bool has_box_restriction = false;
@@ -99,6 +100,10 @@ Case decode(Bytes& in) {
       }
       k.restrictions.push_back(std::make_shared<BoxRestriction>(k.domain, b, mode));
       k.has_box_restriction = true;
+      std::string t = mode == RestrictionMode::keep ? "keep box" : "forbid box";
+      for (const Interval& v : b)
+        t += " [" + std::to_string(v.lo) + ", " + std::to_string(v.hi) + "]";
+      k.text.push_back(t);
       continue;
     }
     std::vector<HalfSpace> halves(1 + in.below(3));
@@ -108,7 +113,22 @@ Case decode(Bytes& in) {
       // A bound through the domain's grid of eighths (scaled by the coefficients' size).
       h.le = in.below(16) == 0 ? any_double(in) : (static_cast<double>(in.below(33)) - 16) / 4;
     }
+    std::string t = mode == RestrictionMode::keep ? "keep" : "forbid";
+    for (const HalfSpace& h : halves) {
+      t += " {";
+      for (const auto& [name, a] : h.a) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, " %.17g %s", a, name.c_str());
+        t += buf;
+      }
+      char buf[48];
+      std::snprintf(buf, sizeof buf, " <= %.17g }", h.le);
+      t += buf;
+    }
+    k.text.push_back(t);
     k.restrictions.push_back(std::make_shared<LinearRestriction>(k.domain, halves, mode, "linear"));
+    // Half-spaces that are a box are that box restriction, Table 1 included.
+    if (k.restrictions.back()->as_box()) k.has_box_restriction = true;
   }
   return k;
 }
@@ -159,6 +179,17 @@ void check_routes(const Domain& d, const linear::Polytope& p) {
   }
 }
 
+// With INTERVOTE_FUZZ_VERBOSE set: the decoded case, to read a finding.
+void describe(const Case& k) {
+  if (!fuzz::verbose()) return;
+  const Domain& d = *k.domain;
+  for (std::size_t i = 0; i < d.size(); ++i)
+    std::fprintf(stderr, "%s [%g, %g]%s box [%.17g, %.17g]\n", d[i].name.c_str(), d[i].min,
+                 d[i].max, d[i].circular ? " circular" : "", k.box[i].lo, k.box[i].hi);
+  for (const std::string& t : k.text)
+    std::fprintf(stderr, "%s\n", t.c_str());
+}
+
 void check(const Case& k) {
   const Domain& d = *k.domain;
   RegionPtr region = std::make_shared<BoxRegion>(k.domain, k.box);
@@ -177,12 +208,16 @@ void check(const Case& k) {
     const auto x = draw(d, k.box, rng);
     if (!x || !off_every_edge(k, *x)) continue;
     // Table 1 removes a point lying on a forbidden box's boundary ([3, 3] hit by [3, 5]),
-    // which admits() calls boundary: by design (docs/architecture.md), not compared.
+    // which admits() calls boundary: by design (docs/architecture.md), not compared (for box
+    // restrictions and for linear ones that are a box).
     if (k.box_has_a_point && k.has_box_restriction) continue;
     bool admitted = true;
     for (const auto& r : k.restrictions)
       admitted = admitted && r->admits(*x);
     const bool in = region->contains(*x);
+    if (in != admitted && fuzz::verbose())
+      for (std::size_t i = 0; i < d.size(); ++i)
+        std::fprintf(stderr, "x[%zu] = %.17g\n", i, (*x)[i]);
     FUZZ_CHECK(in == admitted);
     std::size_t holders = 0;
     for (const auto& p : pieces)
@@ -212,6 +247,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Case k;
   try {
     k = decode(in);
+    describe(k);
   } catch (const InputError&) {
     return 0;  // a refused restriction: the contract for bad input
   }

@@ -289,8 +289,12 @@ std::vector<double> project_planar(const Domain& d, const Polytope& p,
   const double tx = target[0], ty = m == 2 ? target[1] : 0.0;
   boost::container::small_vector<std::pair<double, double>, 8> v;
   Polygon2(p).approximate(v);
-  // Inside (the polygon is convex, counter-clockwise): the target itself.
-  bool inside = v.size() >= 3;
+  // Inside (the polygon is convex, counter-clockwise, of positive area): the target itself.
+  double twice_area = 0;
+  for (std::size_t k = 1; k + 1 < v.size(); ++k)
+    twice_area += (v[k].first - v[0].first) * (v[k + 1].second - v[0].second) -
+                  (v[k + 1].first - v[0].first) * (v[k].second - v[0].second);
+  bool inside = v.size() >= 3 && twice_area > 0;
   for (std::size_t k = 0; k < v.size() && inside; ++k) {
     const auto& a = v[k];
     const auto& b = v[(k + 1) % v.size()];
@@ -457,7 +461,9 @@ std::optional<Point> nearest_in(const Domain& d, const Polytope& p, const Point&
       const double mid = (out + in) / 2;
       (linear::contains(d, p, at(mid)) ? in : out) = mid;
     }
-    consider(at(in));
+    // at(1) may round off the centre (a + (b - a) is not b): then the centre itself.
+    const Point y = at(in);
+    consider(linear::contains(d, p, y) ? y : *centre);
   }
   return best;
 }
