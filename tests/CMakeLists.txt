@@ -6,6 +6,7 @@ function(intervote_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE intervote::core intervote::io GTest::gtest GTest::gtest_main
                         intervote_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
   # The test programs themselves at -O1: a third of their build time was the optimiser on
   # GoogleTest's macros. The libraries under test keep the build type's flags.
   if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")

@@ -19,6 +19,7 @@
 #include "intervote/cgal/polygon_restriction.hpp"
 #include "intervote/region/box_region.hpp"
 #include "intervote/restriction/box_restriction.hpp"
+#include "test_gen.hpp"
 
 namespace ivcgal {
 
@@ -34,19 +35,7 @@ using intervote::cgal::PolygonRegion;
 using intervote::cgal::PolygonRestriction;
 using Ring = PolygonRestriction::Ring;
 
-class Gen {
- public:
-  explicit Gen(std::uint64_t seed) : engine_(seed) {}
-  double u() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double uni(double lo, double hi) { return lo + (hi - lo) * u(); }
-  long integer(long lo, long hi) {
-    return lo + static_cast<long>(engine_() % static_cast<std::uint64_t>(hi - lo + 1));
-  }
-  bool chance(double p) { return u() < p; }
-
- private:
-  std::mt19937_64 engine_;
-};
+using intervote::test_support::Gen;
 
 inline double extent(const Component& c, const Interval& v) {
   if (!c.circular || v.lo <= v.hi) return v.hi - v.lo;

@@ -33,6 +33,7 @@
 #include "intervote/region/box_region.hpp"
 #include "intervote/restriction/box_restriction.hpp"
 #include "polytope_support.hpp"
+#include "region_fuzz_support.hpp"
 
 namespace {
 
@@ -133,33 +134,6 @@ Case decode(Bytes& in) {
   return k;
 }
 
-std::optional<Point> draw(const Domain& d, const Box& b, Rng& rng) {
-  Point x(d.size());
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    const double w = width(d[i], b[i]);
-    x[i] = w == 0 ? b[i].lo : wrap(d[i], b[i].lo + w * rng.uniform());
-    if (!d[i].circular && (x[i] == d[i].min || x[i] == d[i].max)) return std::nullopt;
-  }
-  return x;
-}
-
-// Whether every restriction certifies a small box around x as inside or outside: x is on no
-// facet and no bound.
-bool off_every_edge(const Case& k, const Point& x) {
-  const Domain& d = *k.domain;
-  Box around;
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    const Component& c = d[i];
-    const double eps = c.width() * 1e-6;
-    around.push_back(c.circular
-                         ? make_interval(c, x[i] - eps, x[i] + eps, false, "around")
-                         : Interval{std::max(c.min, x[i] - eps), std::min(c.max, x[i] + eps)});
-  }
-  for (const auto& r : k.restrictions)
-    if (r->classify(around) == Verdict::boundary) return false;
-  return true;
-}
-
 // The part's hull and emptiness by the exact linear programs, against the polygon's.
 void check_routes(const Domain& d, const linear::Polytope& p) {
   if (p.over.size() != 2 || p.facets() == 0) return;
@@ -205,8 +179,8 @@ void check(const Case& k) {
   if (!region->empty()) FUZZ_CHECK(valid_box(d, hull, /*within_domain=*/true));
   Rng rng(k.restrictions.size() * 31 + pieces.size());
   for (int s = 0; s < 48; ++s) {
-    const auto x = draw(d, k.box, rng);
-    if (!x || !off_every_edge(k, *x)) continue;
+    const auto x = fuzz::draw(d, k.box, rng);
+    if (!x || !fuzz::off_every_edge(*k.domain, k.restrictions, *x)) continue;
     // Table 1 removes a point lying on a forbidden box's boundary ([3, 3] hit by [3, 5]),
     // which admits() calls boundary: by design (docs/architecture.md), not compared (for box
     // restrictions and for linear ones that are a box).
@@ -232,7 +206,7 @@ void check(const Case& k) {
     FUZZ_CHECK(contains(d, hull, *x));
     FUZZ_CHECK(region->contains(*x));
   }
-  if (const auto y = draw(d, whole(d), rng))
+  if (const auto y = fuzz::draw(d, whole(d), rng))
     if (const auto near = region->nearest(*y)) {
       FUZZ_CHECK(region->contains(*near));
       FUZZ_CHECK(contains(d, hull, *near));

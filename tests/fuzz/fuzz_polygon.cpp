@@ -31,6 +31,7 @@
 #include "intervote/random.hpp"
 #include "intervote/region/box_region.hpp"
 #include "intervote/restriction/restriction.hpp"
+#include "region_fuzz_support.hpp"
 
 namespace {
 
@@ -119,36 +120,6 @@ void make_restrictions(Case& k) {
                                                                   s.holes, s.mode, "polygon"));
 }
 
-// A point of the box drawn at random, off the box's bounds and the domain's linear edges (where
-// a polygon's admits() and the regions deliberately differ, see docs/architecture.md).
-std::optional<Point> draw(const Domain& d, const Box& b, Rng& rng) {
-  Point x(d.size());
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    const double w = width(d[i], b[i]);
-    x[i] = w == 0 ? b[i].lo : wrap(d[i], b[i].lo + w * rng.uniform());
-    if (!d[i].circular && (x[i] == d[i].min || x[i] == d[i].max)) return std::nullopt;
-  }
-  return x;
-}
-
-// Whether every restriction certifies a small box around x as inside or outside its feasible
-// set: x is on no polygon's edge, where a box with a single value can meet a forbidden polygon
-// only at its boundary (removed from the region, yet admitted: not in the polygon's interior).
-bool off_every_edge(const Case& k, const Point& x) {
-  const Domain& d = *k.domain;
-  Box around;
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    const Component& c = d[i];
-    const double eps = c.width() * 1e-6;
-    around.push_back(c.circular
-                         ? make_interval(c, x[i] - eps, x[i] + eps, false, "around")
-                         : Interval{std::max(c.min, x[i] - eps), std::min(c.max, x[i] + eps)});
-  }
-  for (const auto& r : k.restrictions)
-    if (r->classify(around) == Verdict::boundary) return false;
-  return true;
-}
-
 // With INTERVOTE_FUZZ_VERBOSE set: the decoded case, to read a finding.
 void describe(const Case& k) {
   if (!fuzz::verbose()) return;
@@ -183,13 +154,15 @@ void check(const Case& k) {
 
   Rng rng(k.restrictions.size() * 31 + pieces.size());
   for (int s = 0; s < 64; ++s) {
-    const auto x = draw(d, k.box, rng);
+    const auto x = fuzz::draw(d, k.box, rng);
     if (!x) continue;
     bool admitted = true;
     for (const auto& r : k.restrictions)
       admitted = admitted && r->admits(*x);
     const bool in = region->contains(*x);
-    if (k.box_has_a_point && !off_every_edge(k, *x)) continue;
+    // A box with a single value can meet a forbidden polygon only at its boundary (removed
+    // from the region, yet admitted: not in the polygon's interior): such points are skipped.
+    if (k.box_has_a_point && !fuzz::off_every_edge(*k.domain, k.restrictions, *x)) continue;
     FUZZ_CHECK(in == admitted);
     std::size_t holders = 0;
     for (const auto& p : pieces)

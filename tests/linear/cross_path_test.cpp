@@ -14,23 +14,13 @@
 #include "intervote/builtins.hpp"
 #include "intervote/io/scenario.hpp"
 #include "intervote/pipeline/action_selector.hpp"
+#include "test_gen.hpp"
 
 namespace {
 
 using nlohmann::json;
 
-class Gen {
- public:
-  explicit Gen(std::uint64_t seed) : engine_(seed) {}
-  double u() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  long integer(long lo, long hi) {
-    return lo + static_cast<long>(engine_() % static_cast<std::uint64_t>(hi - lo + 1));
-  }
-  bool chance(double p) { return u() < p; }
-
- private:
-  std::mt19937_64 engine_;
-};
+using intervote::test_support::Gen;
 
 struct Comp {
   std::string name;

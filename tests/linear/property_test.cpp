@@ -16,6 +16,7 @@
 #include "intervote/random.hpp"
 #include "intervote/region/box_region.hpp"
 #include "intervote/restriction/box_restriction.hpp"
+#include "test_gen.hpp"
 
 namespace {
 
@@ -23,19 +24,7 @@ using namespace intervote;
 using linear::HalfSpace;
 using linear::LinearRestriction;
 
-class Gen {
- public:
-  explicit Gen(std::uint64_t seed) : engine_(seed) {}
-  double u() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double uni(double lo, double hi) { return lo + (hi - lo) * u(); }
-  long integer(long lo, long hi) {
-    return lo + static_cast<long>(engine_() % static_cast<std::uint64_t>(hi - lo + 1));
-  }
-  bool chance(double p) { return u() < p; }
-
- private:
-  std::mt19937_64 engine_;
-};
+using intervote::test_support::Gen;
 
 struct Restricted {
   std::vector<HalfSpace> halves;  // empty for a box restriction

@@ -20,6 +20,7 @@
 
 #include "intervote/region/box_region.hpp"
 #include "intervote/restriction/box_restriction.hpp"
+#include "test_gen.hpp"
 
 namespace ivprop {
 
@@ -35,20 +36,7 @@ using Mode = BoxRestriction::Mode;
 
 // ---- random generation --------------------------------------------------------------------------
 
-class Gen {
- public:
-  explicit Gen(std::uint64_t seed) : engine_(seed) {}
-  double u() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double uni(double lo, double hi) { return lo + (hi - lo) * u(); }
-  // Uniform integer in [lo, hi].
-  long integer(long lo, long hi) {
-    return lo + static_cast<long>(engine_() % static_cast<std::uint64_t>(hi - lo + 1));
-  }
-  bool chance(double p) { return u() < p; }
-
- private:
-  std::mt19937_64 engine_;
-};
+using intervote::test_support::Gen;
 
 inline std::shared_ptr<const Domain> random_domain(Gen& g, bool grid) {
   const long n = g.integer(1, 4);

@@ -40,7 +40,8 @@ void Program::row(std::span<const double> coefficients, double rhs, bool equal) 
   equal_.push_back(equal ? 1 : 0);
 }
 
-void Program::fill(CGAL::Quadratic_program<double>& lp) const {
+void Program::fill(CGAL::Quadratic_program<double>& lp, std::span<const double> c,
+                   bool maximise) const {
   for (std::size_t j = 0; j < vars_; ++j) {
     const int col = static_cast<int>(j);
     lp.set_l(col, true, lo_[j]);
@@ -53,14 +54,15 @@ void Program::fill(CGAL::Quadratic_program<double>& lp) const {
     lp.set_b(r, rhs_[i]);
     if (equal_[i]) lp.set_r(r, CGAL::EQUAL);
   }
+  // The solver minimises.
+  for (std::size_t j = 0; j < c.size(); ++j)
+    if (c[j] != 0) lp.set_c(static_cast<int>(j), maximise ? -c[j] : c[j]);
 }
 
 std::optional<std::vector<mpq_class>> Program::solution(std::span<const double> c,
                                                         bool maximise) const {
   CGAL::Quadratic_program<double> lp(CGAL::SMALLER, true, 0, true, 0);
-  fill(lp);
-  for (std::size_t j = 0; j < c.size(); ++j)
-    if (c[j] != 0) lp.set_c(static_cast<int>(j), maximise ? -c[j] : c[j]);
+  fill(lp, c, maximise);
   const auto s = CGAL::solve_linear_program(lp, Exact());
   if (s.is_infeasible()) return std::nullopt;
   return values(s);
@@ -68,9 +70,7 @@ std::optional<std::vector<mpq_class>> Program::solution(std::span<const double> 
 
 std::optional<mpq_class> Program::optimum(std::span<const double> c, bool maximise) const {
   CGAL::Quadratic_program<double> lp(CGAL::SMALLER, true, 0, true, 0);
-  fill(lp);
-  for (std::size_t j = 0; j < c.size(); ++j)
-    if (c[j] != 0) lp.set_c(static_cast<int>(j), maximise ? -c[j] : c[j]);
+  fill(lp, c, maximise);
   const auto s = CGAL::solve_linear_program(lp, Exact());
   if (s.is_infeasible()) return std::nullopt;
   // Bounded variables: an LP that is feasible has an optimum.

@@ -37,7 +37,8 @@ class Program {
   std::optional<std::vector<mpq_class>> solution(std::span<const double> c, bool maximise) const;
 
  private:
-  void fill(CGAL::Quadratic_program<double>& lp) const;
+  // The rows, bounds and objective c (negated to maximise) into CGAL's program.
+  void fill(CGAL::Quadratic_program<double>& lp, std::span<const double> c, bool maximise) const;
 
   std::size_t vars_;
   std::vector<double> lo_, hi_;
