@@ -1,5 +1,5 @@
 # intervote::linear — linear restrictions in any dimension and regions as unions of convex
-# polytopes (Eigen for the facets, CGAL's exact linear and quadratic programs on Gmpzf).
+# polytopes (Eigen for the facets, CGAL's exact linear programs on Gmpzf).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 

@@ -65,8 +65,8 @@ class PolytopeRegion final : public Region {
   // Uniform on the parts of highest dimension, drawn by rejection inside each part's hull (a
   // part too thin for that gives its point nearest to its hull's midpoint).
   std::optional<Point> sample(Rng& rng) const override;
-  // The exact projection (a quadratic program on an exact number type) rounded to a double
-  // point the region holds.
+  // The projection (onto the exact polygon over one or two coupled components, by alternating
+  // projections over more), rounded to a double point the region holds.
   std::optional<Point> nearest(const Point& x) const override;
 
  private:
