@@ -146,21 +146,11 @@ bool LinearRestriction::admits(const Point& x) const {
   }
   // On a circle the seam's point reads as min and as max: inside R's interior only when every
   // reading is strictly inside every facet.
-  std::vector<double> v = restrict_to(set_, x);
-  std::vector<std::size_t> seam;
-  for (std::size_t j = 0; j < set_.over.size(); ++j) {
-    const Component& c = d[set_.over[j]];
-    if (c.circular && v[j] == c.min) seam.push_back(j);
-  }
-  for (std::size_t mask = 0; mask < (std::size_t{1} << seam.size()); ++mask) {
-    for (std::size_t k = 0; k < seam.size(); ++k) {
-      const Component& c = d[set_.over[seam[k]]];
-      v[seam[k]] = (mask >> k) & 1 ? c.max : c.min;
-    }
+  return any_reading(d, set_, x, [&](const std::vector<double>& v) {
     for (std::size_t i = 0; i < set_.facets(); ++i)
       if (affine_sign(facet(set_, i), v, set_.b(static_cast<Eigen::Index>(i))) >= 0) return true;
-  }
-  return false;
+    return false;
+  });
 }
 
 Verdict LinearRestriction::classify(const Box& b) const {

@@ -314,26 +314,13 @@ Box hull(const Domain& d, const Polytope& p) {
 bool contains(const Domain& d, const Polytope& p, const Point& x) {
   for (std::size_t c = 0; c < d.size(); ++c)
     if (!has(p.over, c) && !intervote::contains(d[c], p.box[c], x[c])) return false;
-  // On a coupled circular component the seam's point is both min and max: try each reading.
-  std::vector<double> v = restrict_to(p, x);
-  std::vector<std::size_t> seam;
-  for (std::size_t j = 0; j < p.over.size(); ++j) {
-    const Component& c = d[p.over[j]];
-    if (c.circular && (v[j] == c.min || v[j] == c.max)) seam.push_back(j);
-  }
-  for (std::size_t mask = 0; mask < (std::size_t{1} << seam.size()); ++mask) {
-    for (std::size_t k = 0; k < seam.size(); ++k) {
-      const Component& c = d[p.over[seam[k]]];
-      v[seam[k]] = (mask >> k) & 1 ? c.max : c.min;
-    }
-    bool in = true;
-    for (std::size_t j = 0; j < p.over.size() && in; ++j)
-      in = p.box[p.over[j]].lo <= v[j] && v[j] <= p.box[p.over[j]].hi;
-    for (std::size_t i = 0; i < p.facets() && in; ++i)
-      in = affine_sign(facet(p, i), v, p.b(static_cast<Eigen::Index>(i))) <= 0;
-    if (in) return true;
-  }
-  return false;
+  return any_reading(d, p, x, [&](const std::vector<double>& v) {
+    for (std::size_t j = 0; j < p.over.size(); ++j)
+      if (v[j] < p.box[p.over[j]].lo || v[j] > p.box[p.over[j]].hi) return false;
+    for (std::size_t i = 0; i < p.facets(); ++i)
+      if (affine_sign(facet(p, i), v, p.b(static_cast<Eigen::Index>(i))) > 0) return false;
+    return true;
+  });
 }
 
 bool touch(const Domain& d, const Polytope& p, const Polytope& q) {

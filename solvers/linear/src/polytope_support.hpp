@@ -37,4 +37,24 @@ Program program(const Polytope& p);
 // Values of x on p's `over` components.
 std::vector<double> restrict_to(const Polytope& p, const Point& x);
 
+// Whether `test` holds for some reading of x on p's coupled components: on a circular one the
+// seam's point is both min and max, so each such value is tried both ways.
+template <class Test>
+bool any_reading(const Domain& d, const Polytope& p, const Point& x, Test&& test) {
+  std::vector<double> v = restrict_to(p, x);
+  std::vector<std::size_t> seam;
+  for (std::size_t j = 0; j < p.over.size(); ++j) {
+    const Component& c = d[p.over[j]];
+    if (c.circular && (v[j] == c.min || v[j] == c.max)) seam.push_back(j);
+  }
+  for (std::size_t mask = 0; mask < (std::size_t{1} << seam.size()); ++mask) {
+    for (std::size_t k = 0; k < seam.size(); ++k) {
+      const Component& c = d[p.over[seam[k]]];
+      v[seam[k]] = (mask >> k) & 1 ? c.max : c.min;
+    }
+    if (test(v)) return true;
+  }
+  return false;
+}
+
 }  // namespace intervote::linear::detail
