@@ -157,6 +157,19 @@ TEST(PolygonCases, PolygonAcrossTheHeadingSeam) {
   EXPECT_EQ(piece_hulls(rest), (std::vector<Box>{{{0, 3}, {330, 30}}}));
 }
 
+// fuzz_polygon (seed 27182): a point box on a circle's seam (c1 = -16, the min) and a forbidden
+// polygon whose copy one period up ends on the max: the copy's facets read the point as -7, where
+// it lies outside the polygon, so it stays (it was removed when read as -16).
+TEST(PolygonCases, PointOnTheSeamOutsideTheCopy) {
+  const auto d = std::make_shared<const Domain>(
+      std::vector<Component>{{"c0", 0, 9, false}, {"c1", -16, -7, true}});
+  const auto r = poly(d, {"c0", "c1"},
+                      {{-4.5, -19.9375}, {-3.9375, -13.75}, {6.75, -19.9375}, {-3.9375, -19.9375}},
+                      Mode::forbid);
+  EXPECT_TRUE(r->admits({1.125, -16}));
+  EXPECT_FALSE(r->apply(box_region(d, {{1.125, 1.125}, {-16, -16}}))->empty());
+}
+
 // A polygon over several periods of two circular components: its copies overlap on the band
 // (fuzz_polygon found such a polygon slow when the copies were joined one by one).
 TEST(PolygonCases, StripOverThreePeriodsOfATorus) {

@@ -160,6 +160,19 @@ TEST(LinearCases, SeamPartsTouchAcrossTheSeam) {
   EXPECT_TRUE(two->contains({5, 0}));
 }
 
+TEST(LinearCases, APointOnTheSeamTakesTheReadingOfTheSetsBand) {
+  const auto d = std::make_shared<const Domain>(
+      std::vector<Component>{{"h", 0, 360, true}, {"s", 0, 1, false}});
+  // h >= 350 puts the set in the band [350, 360]; h - 100 s >= 300 holds at the seam's point
+  // read as 360 (not as 0): a point box there is kept, and forbidding the set removes it.
+  const std::vector<HalfSpace> h{{{{"h", -1}}, -350}, {{{"h", -1}, {"s", 100}}, -300}};
+  EXPECT_FALSE(apply(d, {{0, 0}, {0.5, 0.5}}, h, Mode::keep)->empty());
+  EXPECT_TRUE(apply(d, {{0, 0}, {0.5, 0.5}}, h, Mode::forbid)->empty());
+  // s = 0.7: 360 - 70 < 300, outside at either reading.
+  EXPECT_TRUE(apply(d, {{0, 0}, {0.7, 0.7}}, h, Mode::keep)->empty());
+  EXPECT_FALSE(apply(d, {{0, 0}, {0.7, 0.7}}, h, Mode::forbid)->empty());
+}
+
 TEST(LinearCases, SampleAndNearestLieInTheRegion) {
   const auto d = plane();
   const RegionPtr r = apply(d, {{0, 2}, {0, 2}}, {{{{"x", 1}, {"y", 3}}, 1}}, Mode::forbid);

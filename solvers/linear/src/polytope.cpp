@@ -155,8 +155,11 @@ void peel_box(const Domain& d, const Polytope& s, const Polytope& q, std::size_t
   }
   for (const Interval& in : inside) {
     parts.clear();
+    // q's facets read the component in q's band: a slab at the seam's point takes q's reading.
     if (coupled)
       into_band(d[i], s.box[i], in, parts);
+    else if (has(q.over, i))
+      into_band(d[i], q.box[i], in, parts);
     else
       parts.push_back(in);
     for (const Interval& ib : parts) {
@@ -191,7 +194,9 @@ bool misses(const Domain& d, const Polytope& p, const Polytope& q) {
     bool band = true;
     for (std::size_t j = 0; j < row.size(); ++j) {
       const Interval& iv = p.box[q.over[j]];
-      band = band && iv.lo <= iv.hi;
+      const Component& comp = d[q.over[j]];
+      // At the seam's point p's reading may not be q's: no shortcut there.
+      band = band && iv.lo <= iv.hi && !(comp.circular && (iv.lo == comp.min || iv.hi == comp.max));
       v[j] = row[j] > 0 ? iv.lo : iv.hi;
     }
     if (band && affine_sign(row, v, q.b(static_cast<Eigen::Index>(i))) > 0) return true;
@@ -199,9 +204,8 @@ bool misses(const Domain& d, const Polytope& p, const Polytope& q) {
   return false;
 }
 
-void intersect_from(const Domain& d, const Polytope& p, const Polytope& q,
-                    const std::vector<std::size_t>& over, Polytope& work, std::size_t i,
-                    PolytopeList& out) {
+void intersect_from(const Domain& d, const Polytope& p, const Polytope& q, Polytope& work,
+                    std::size_t i, PolytopeList& out) {
   if (i == d.size()) {
     Polytope r = work;
     add_facets(r, p);
@@ -210,18 +214,25 @@ void intersect_from(const Domain& d, const Polytope& p, const Polytope& q,
     return;
   }
   IntervalList parts;
-  if (has(over, i)) {
+  const bool pf = has(p.over, i), qf = has(q.over, i);
+  if (pf && qf) {
     // Both in the band: the plain intersection (a meeting only across the seam, where both
     // carry facets on the component, is a lower-dimensional slice this leaves out).
     const Interval a = p.box[i], b = q.box[i];
     if (std::max(a.lo, b.lo) <= std::min(a.hi, b.hi))
       parts.push_back({std::max(a.lo, b.lo), std::min(a.hi, b.hi)});
+  } else if (pf || qf) {
+    // On the circle, read in the band of the side whose facets use the component.
+    IntervalList meet;
+    intersection(d[i], p.box[i], q.box[i], meet);
+    for (const Interval& m : meet)
+      into_band(d[i], (pf ? p : q).box[i], m, parts);
   } else {
     intersection(d[i], p.box[i], q.box[i], parts);
   }
   for (const Interval& s : parts) {
     work.box[i] = s;
-    intersect_from(d, p, q, over, work, i + 1, out);
+    intersect_from(d, p, q, work, i + 1, out);
   }
 }
 
@@ -426,7 +437,7 @@ void intersect(const Domain& d, const Polytope& p, const Polytope& q, PolytopeLi
   for (const Polytope& a : ps)
     for (const Polytope& b : qs) {
       Polytope work = from_box(a.box);
-      intersect_from(d, a, b, over, work, 0, out);
+      intersect_from(d, a, b, work, 0, out);
     }
 }
 
