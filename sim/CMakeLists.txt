@@ -2,11 +2,13 @@
 # data, and one episode at a time.
 add_library(intervote_sim
   src/behaviors.cpp
+  src/cell_polygon.cpp
   src/config.cpp
   src/episode.cpp
   src/exact_restriction.cpp
   src/grid.cpp
   src/method.cpp
+  src/polygon_restriction.cpp
   src/smoothness.cpp
   src/world.cpp
 )
@@ -25,6 +27,11 @@ target_link_libraries(intervote_sim PUBLIC intervote::core intervote::io
 if(TARGET intervote_nlopt)
   target_link_libraries(intervote_sim PRIVATE intervote::nlopt)
   target_compile_definitions(intervote_sim PRIVATE INTERVOTE_SIM_HAVE_NLOPT)
+endif()
+# The polygon one is a polygon restriction of intervote::cgal (through the linear solver).
+if(TARGET intervote_cgal)
+  target_link_libraries(intervote_sim PRIVATE intervote::cgal)
+  target_compile_definitions(intervote_sim PRIVATE INTERVOTE_SIM_HAVE_CGAL)
 endif()
 
 install(TARGETS intervote_sim EXPORT intervoteTargets

@@ -12,14 +12,6 @@ namespace intervote::sim {
 
 namespace {
 
-// x - y in (-180, 180].
-double relative(double x, double y) {
-  double r = std::fmod(x - y, 360.0);
-  if (r > 180) r -= 360;
-  if (r <= -180) r += 360;
-  return r;
-}
-
 double wrap360(double x) {
   double r = std::fmod(x, 360.0);
   if (r < 0) r += 360;
@@ -53,7 +45,7 @@ ObstacleView view_obstacle(Vec2 p, Cell c) {
     for (int dy = 0; dy <= 1; ++dy) {
       const Vec2 corner{static_cast<double>(c.x + dx), static_cast<double>(c.y + dy)};
       if (corner.x == p.x && corner.y == p.y) continue;  // p on a corner: no bearing
-      const double r = relative(bearing(p, corner), b);
+      const double r = relative_bearing(bearing(p, corner), b);
       lo = std::min(lo, r);
       hi = std::max(hi, r);
     }
@@ -131,9 +123,18 @@ std::vector<Behavior> make_behaviors(const SimConfig& config, const Method& meth
       const bool right_nearer = distance(heading, right, h) < distance(heading, left, h);
       b.proposals.push_back(alternative(point(cap), point(right_nearer ? right : left)));
     }
-    RestrictionPtr r = method.restriction == RestrictionForm::box
-                           ? avoid_box_restriction(domain, v)
-                           : avoid_exact_restriction(domain, agent.position, c);
+    RestrictionPtr r;
+    switch (method.restriction) {
+      case RestrictionForm::box:
+        r = avoid_box_restriction(domain, v);
+        break;
+      case RestrictionForm::polygon:
+        r = avoid_polygon_restriction(domain, agent.position, c);
+        break;
+      case RestrictionForm::exact:
+        r = avoid_exact_restriction(domain, agent.position, c);
+        break;
+    }
     if (r) b.restrictions.push_back(std::move(r));
     out.push_back(std::move(b));
   }

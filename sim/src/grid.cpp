@@ -36,6 +36,13 @@ double bearing(Vec2 p, Vec2 q) {
   return b >= 360 ? 0 : b;
 }
 
+double relative_bearing(double x, double y) {
+  double r = std::fmod(x - y, 360.0);
+  if (r > 180) r -= 360;
+  if (r <= -180) r += 360;
+  return r;
+}
+
 double distance(Vec2 p, Vec2 q) {
   return std::hypot(q.x - p.x, q.y - p.y);
 }

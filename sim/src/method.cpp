@@ -18,6 +18,7 @@ using nlohmann::json;
 namespace {
 
 constexpr std::string_view kExact = "exact-";
+constexpr std::string_view kPolygon = "polygon-";
 
 // The core's kinds under the simulator's defaults, built once.
 const Registry& simulator_core() {
@@ -49,8 +50,9 @@ std::vector<std::string> paper_method_names() {
 
 std::vector<std::string> builtin_method_names() {
   std::vector<std::string> out = paper_method_names();
-  for (const char* n : {"median-before", "median-after", "one-of-result"})
-    out.push_back(std::string(kExact) + n);
+  for (std::string_view prefix : {kExact, kPolygon})
+    for (const char* n : {"median-before", "median-after", "one-of-result"})
+      out.push_back(std::string(prefix) + n);
   for (const ArbiterEntry& e : core_registry().arbiters.entries())
     out.push_back(e.name);
   return out;
@@ -78,6 +80,9 @@ Method method_by_name(std::string_view name, const std::string& field) {
   if (name.starts_with(kExact)) {
     preset_name.remove_prefix(kExact.size());
     m.restriction = RestrictionForm::exact;
+  } else if (name.starts_with(kPolygon)) {
+    preset_name.remove_prefix(kPolygon.size());
+    m.restriction = RestrictionForm::polygon;
   }
   // A baseline decides on the interval proposals of median-after, without a vote.
   const bool baseline = simulator_core().arbiters.find(preset_name) != nullptr;
@@ -88,14 +93,25 @@ Method method_by_name(std::string_view name, const std::string& field) {
 }
 
 bool available(const Method& m) {
-  return m.restriction == RestrictionForm::box || exact_restriction_available();
+  switch (m.restriction) {
+    case RestrictionForm::box:
+      return true;
+    case RestrictionForm::polygon:
+      return polygon_restriction_available();
+    case RestrictionForm::exact:
+      return exact_restriction_available();
+  }
+  return false;
 }
 
 void require_available(const Method& m) {
-  if (!available(m))
-    throw InputError("method", "'" + m.name +
-                                   "' uses the exact restriction, which needs intervote::nlopt; "
-                                   "this build has none (configure with NLopt)");
+  if (available(m)) return;
+  const bool polygon = m.restriction == RestrictionForm::polygon;
+  throw InputError("method", "'" + m.name + "' uses the " + (polygon ? "polygon" : "exact") +
+                                 " restriction, which needs " +
+                                 (polygon ? "intervote::cgal" : "intervote::nlopt") +
+                                 "; this build has none (configure with " +
+                                 (polygon ? "CGAL" : "NLopt") + ")");
 }
 
 namespace {
@@ -242,7 +258,15 @@ nlohmann::ordered_json to_json(const Method& m) {
 }
 
 std::string_view to_string(RestrictionForm f) {
-  return f == RestrictionForm::box ? "box" : "exact";
+  switch (f) {
+    case RestrictionForm::box:
+      return "box";
+    case RestrictionForm::polygon:
+      return "polygon";
+    case RestrictionForm::exact:
+      return "exact";
+  }
+  return "box";
 }
 
 std::string_view to_string(AvoidProposals a) {
@@ -251,8 +275,10 @@ std::string_view to_string(AvoidProposals a) {
 
 RestrictionForm parse_restriction_form(std::string_view s, const std::string& field) {
   if (s == "box") return RestrictionForm::box;
+  if (s == "polygon") return RestrictionForm::polygon;
   if (s == "exact") return RestrictionForm::exact;
-  throw InputError(field, "unknown restriction form '" + std::string(s) + "' (box, exact)");
+  throw InputError(field,
+                   "unknown restriction form '" + std::string(s) + "' (box, polygon, exact)");
 }
 
 AvoidProposals parse_avoid_proposals(std::string_view s, const std::string& field) {

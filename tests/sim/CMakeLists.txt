@@ -17,3 +17,7 @@ if(TARGET intervote_nlopt)
   target_compile_definitions(test_sim_selectors PRIVATE
     INTERVOTE_SELECTORS_CONFIG="${PROJECT_SOURCE_DIR}/benchmarks/configs/selectors.json")
 endif()
+if(TARGET intervote_cgal)
+  # The polygon restriction, checked against plain geometry.
+  intervote_sim_test(test_sim_polygon polygon_restriction_test.cpp)
+endif()

@@ -259,6 +259,10 @@ TEST(sim_behaviors, MethodsAreThePresetsOfTable2) {
     EXPECT_EQ(e.restriction, intervote::sim::RestrictionForm::exact);
     EXPECT_EQ(to_json(e).at("select"), to_json(method_by_name(base)).at("select"));
     EXPECT_EQ(to_json(e).at("before"), to_json(method_by_name(base)).at("before"));
+    const Method p = method_by_name(std::string("polygon-") + base);
+    EXPECT_EQ(p.restriction, intervote::sim::RestrictionForm::polygon);
+    EXPECT_EQ(to_json(p).at("restriction"), "polygon");
+    EXPECT_EQ(to_json(p).at("select"), to_json(method_by_name(base)).at("select"));
   }
   // The non-voting baselines: median-after's interval proposals, decided by an arbiter.
   for (const char* base : {"priority", "fusion", "context-steering", "damn"}) {
@@ -273,7 +277,7 @@ TEST(sim_behaviors, MethodsAreThePresetsOfTable2) {
             (intervote::Parameters{{"order", intervote::sim::priority_order()}}));
   EXPECT_EQ(intervote::sim::priority_order(),
             (std::vector<std::string>{"AvoidObstacle", "TowardGoal", "Inertia", "GoFast"}));
-  EXPECT_EQ(intervote::sim::builtin_method_names().size(), 13u);
+  EXPECT_EQ(intervote::sim::builtin_method_names().size(), 16u);
   EXPECT_EQ(intervote::sim::paper_method_names().size(), 6u);
   try {
     method_by_name("median-middle");

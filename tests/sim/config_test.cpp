@@ -194,7 +194,7 @@ TEST(sim_method, ErrorsNameTheKey) {
   EXPECT_EQ(methods_error(R"([{"name": ""}])"), "methods[0].name");
   EXPECT_EQ(methods_error(R"([{"name": "m", "preset": "fast"}])"), "methods[0].preset");
   EXPECT_EQ(methods_error(R"(["product", "fast"])"), "methods[1]");
-  EXPECT_EQ(methods_error(R"([{"name": "m", "restriction": "polygon"}])"),
+  EXPECT_EQ(methods_error(R"([{"name": "m", "restriction": "ellipse"}])"),
             "methods[0].restriction");
   EXPECT_EQ(methods_error(R"([{"name": "m", "avoid": "two"}])"), "methods[0].avoid");
   EXPECT_EQ(methods_error(R"([{"name": "m", "alternatives": "fuzzy"}])"),

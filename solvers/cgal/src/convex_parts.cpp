@@ -1,5 +1,6 @@
 #include "convex_parts.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <list>
@@ -68,34 +69,143 @@ std::vector<double> shifts(const Component& c, double lo, double hi) {
   return out;
 }
 
+// A convex part before it is placed on the band: its vertices (a copy is these shifted) and
+// its edges, each a pair of vertex indices whose line bounds it (interior on the left).
+struct Part {
+  std::vector<std::array<double, 2>> vertices;
+  std::vector<std::array<std::size_t, 2>> edges;
+};
+
+// CGAL's convex partition: diagonals between the polygon's vertices.
+std::vector<Part> partition(const std::vector<std::array<double, 2>>& ring) {
+  std::vector<Traits::Point_2> points;
+  for (const auto& v : ring)
+    points.emplace_back(v[0], v[1]);
+  std::list<Traits::Polygon_2> polygons;
+  if (points.size() <= 16)
+    CGAL::optimal_convex_partition_2(points.begin(), points.end(), std::back_inserter(polygons));
+  else
+    CGAL::approx_convex_partition_2(points.begin(), points.end(), std::back_inserter(polygons));
+  std::vector<Part> out;
+  for (const Traits::Polygon_2& polygon : polygons) {
+    Part part;
+    for (auto it = polygon.vertices_begin(); it != polygon.vertices_end(); ++it)
+      part.vertices.push_back({it->x(), it->y()});
+    for (std::size_t k = 0; k < part.vertices.size(); ++k)
+      part.edges.push_back({k, (k + 1) % part.vertices.size()});
+    out.push_back(std::move(part));
+  }
+  return out;
+}
+
+// The polygon cut into slabs across `axis` at its vertices' coordinates: in each slab the
+// polygon is the stretches between pairs of edges, each a trapezoid bounded by the slab and two
+// of the polygon's own edges (no new line). Trapezoids that continue between the same two edges
+// are one part. The parts lie side by side along the axis, so a region peeled by them splits
+// about twice per part, where a partition by diagonals can split every piece again.
+std::vector<Part> slabs(const std::vector<std::array<double, 2>>& ring, std::size_t axis) {
+  const std::size_t n = ring.size(), other = 1 - axis;
+  auto point = [&](std::size_t k) {  // u along the axis, w across it
+    return PK::Point_2(ring[k][axis], ring[k][other]);
+  };
+  std::vector<double> cuts;
+  for (const auto& v : ring)
+    cuts.push_back(v[axis]);
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  struct Open {
+    std::size_t lower, upper;  // edge k runs from ring[k] to ring[(k + 1) % n]
+    double from;
+  };
+  std::vector<Open> open;
+  std::vector<std::array<double, 4>> bounds;  // per part: from, to (along the axis)
+  std::vector<std::array<std::size_t, 2>> pairs;
+  const PK::Compare_y_at_x_2 compare;
+  auto segment = [&](std::size_t k) { return PK::Segment_2(point(k), point((k + 1) % n)); };
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const double u0 = cuts[i], u1 = cuts[i + 1];
+    std::vector<std::size_t> across;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double a = ring[k][axis], b = ring[(k + 1) % n][axis];
+      if (std::min(a, b) <= u0 && std::max(a, b) >= u1) across.push_back(k);
+    }
+    // Edges do not cross inside the slab: compared exactly at its ends, where they may meet.
+    auto below = [&](std::size_t e, std::size_t f) {
+      for (double u : {u0, u1}) {
+        const auto r = compare(PK::Point_2(u, 0), segment(e), segment(f));
+        if (r != CGAL::EQUAL) return r == CGAL::SMALLER;
+      }
+      return false;
+    };
+    std::sort(across.begin(), across.end(), below);
+    std::vector<Open> next;
+    for (std::size_t j = 0; j + 1 < across.size(); j += 2) {
+      const std::size_t lo = across[j], hi = across[j + 1];
+      auto same = std::find_if(open.begin(), open.end(),
+                               [&](const Open& o) { return o.lower == lo && o.upper == hi; });
+      next.push_back({lo, hi, same != open.end() ? same->from : u0});
+    }
+    for (const Open& o : open)  // a pair that does not go on closes at u0
+      if (std::none_of(next.begin(), next.end(),
+                       [&](const Open& x) { return x.lower == o.lower && x.upper == o.upper; })) {
+        bounds.push_back({o.from, u0});
+        pairs.push_back({o.lower, o.upper});
+      }
+    open = std::move(next);
+  }
+  for (const Open& o : open) {
+    bounds.push_back({o.from, cuts.back()});
+    pairs.push_back({o.lower, o.upper});
+  }
+  std::vector<Part> out;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    Part part;
+    for (std::size_t e : pairs[k]) {
+      part.vertices.push_back(ring[e]);
+      part.vertices.push_back(ring[(e + 1) % n]);
+      part.edges.push_back({part.vertices.size() - 2, part.vertices.size() - 1});
+    }
+    // The slab's two sides: axis-parallel edges through points at its ends.
+    for (double u : {bounds[k][0], bounds[k][1]}) {
+      std::array<double, 2> p{}, q{};
+      p[axis] = q[axis] = u;
+      const bool left = u == bounds[k][0];  // interior at larger u: go down the left side
+      p[other] = left ? 1.0 : 0.0;
+      q[other] = left ? 0.0 : 1.0;
+      if (axis == 1) std::swap(p, q);  // swapping the axes mirrors the orientation
+      part.vertices.push_back(p);
+      part.vertices.push_back(q);
+      part.edges.push_back({part.vertices.size() - 2, part.vertices.size() - 1});
+    }
+    out.push_back(std::move(part));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::optional<std::vector<linear::Polytope>> convex_parts(
     const Domain& d, const Plane& plane, const std::vector<std::array<double, 2>>& ring) {
-  std::vector<Traits::Point_2> points;
-  for (const auto& v : ring)
-    points.emplace_back(v[0], v[1]);
-  std::list<Traits::Polygon_2> parts;
-  if (points.size() <= 16)
-    CGAL::optimal_convex_partition_2(points.begin(), points.end(), std::back_inserter(parts));
-  else
-    CGAL::approx_convex_partition_2(points.begin(), points.end(), std::back_inserter(parts));
+  // A convex polygon is one part; any other is cut into slabs, across the axis that gives fewer.
+  std::vector<Part> parts = partition(ring);
+  if (parts.size() > 1) {
+    std::vector<Part> across_x = slabs(ring, 0), across_y = slabs(ring, 1);
+    parts = across_y.size() < across_x.size() ? std::move(across_y) : std::move(across_x);
+  }
   const Component &cx = plane.x(), &cy = plane.y();
   std::vector<linear::Polytope> out;
-  for (const Traits::Polygon_2& part : parts) {
-    std::vector<std::array<double, 2>> vs;
+  for (const Part& part : parts) {
     double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
-    for (auto it = part.vertices_begin(); it != part.vertices_end(); ++it) {
-      vs.push_back({it->x(), it->y()});
-      xlo = std::min(xlo, it->x());
-      xhi = std::max(xhi, it->x());
-      ylo = std::min(ylo, it->y());
-      yhi = std::max(yhi, it->y());
+    for (const auto& v : part.vertices) {
+      xlo = std::min(xlo, v[0]);
+      xhi = std::max(xhi, v[0]);
+      ylo = std::min(ylo, v[1]);
+      yhi = std::max(yhi, v[1]);
     }
     for (double sx : shifts(cx, xlo, xhi))
       for (double sy : shifts(cy, ylo, yhi)) {
         std::vector<std::array<double, 2>> moved;
-        for (const auto& v : vs) {
+        for (const auto& v : part.vertices) {
           const auto x = exact_sum(v[0], sx), y = exact_sum(v[1], sy);
           if (!x || !y) return std::nullopt;
           moved.push_back({*x, *y});
@@ -103,11 +213,11 @@ std::optional<std::vector<linear::Polytope>> convex_parts(
         linear::Polytope p;
         p.box = whole(d);
         p.over = {plane.first(), plane.second()};
-        p.a = linear::Matrix(static_cast<Eigen::Index>(moved.size()), 2);
-        p.b = linear::Vector(static_cast<Eigen::Index>(moved.size()));
+        p.a = linear::Matrix(static_cast<Eigen::Index>(part.edges.size()), 2);
+        p.b = linear::Vector(static_cast<Eigen::Index>(part.edges.size()));
         Eigen::Index rows = 0;
-        for (std::size_t k = 0; k < moved.size(); ++k) {
-          const auto line = edge_line(moved[k], moved[(k + 1) % moved.size()]);
+        for (const auto& [from, to] : part.edges) {
+          const auto line = edge_line(moved[from], moved[to]);
           if (!line) return std::nullopt;
           if ((*line)[0] == 0 && (*line)[1] == 0) continue;  // a repeated vertex: no edge
           p.a(rows, 0) = (*line)[0];

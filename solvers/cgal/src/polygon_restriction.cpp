@@ -86,16 +86,32 @@ std::pair<long, long> copies(const Component& c, double lo, double hi, const std
   return {static_cast<long>(first), static_cast<long>(last)};
 }
 
-// F on the band: the union over its copies by whole periods of their part inside the band.
-std::unique_ptr<Polygon_set_2> on_band(const Plane& plane, std::unique_ptr<Polygon_set_2> raw,
-                                       const std::string& field) {
-  const Component &cx = plane.x(), &cy = plane.y();
-  if (!cx.circular && !cy.circular) return raw;
+// The set's exact bounds.
+Bounds bounds_of(const Polygon_set_2& raw) {
   std::vector<Polygon_with_holes_2> polys;
-  raw->polygons_with_holes(std::back_inserter(polys));
+  raw.polygons_with_holes(std::back_inserter(polys));
   Bounds b;
   for (const Polygon_with_holes_2& p : polys)
     b.add(exact_bounds(p.outer_boundary()));
+  return b;
+}
+
+// Throws InputError on `field` when the set spans too many periods of a circular component.
+void check_periods(const Plane& plane, const Polygon_set_2& raw, const std::string& field) {
+  if (!plane.x().circular && !plane.y().circular) return;
+  const Bounds b = bounds_of(raw);
+  copies(plane.x(), b.xlo, b.xhi, field);
+  copies(plane.y(), b.ylo, b.yhi, field);
+}
+
+// F on the band: the union over its copies by whole periods of their part inside the band.
+std::unique_ptr<Polygon_set_2> on_band(const Plane& plane, const Polygon_set_2& raw_set,
+                                       const std::string& field) {
+  const Component &cx = plane.x(), &cy = plane.y();
+  if (!cx.circular && !cy.circular) return std::make_unique<Polygon_set_2>(raw_set);
+  std::vector<Polygon_with_holes_2> polys;
+  raw_set.polygons_with_holes(std::back_inserter(polys));
+  const Bounds b = bounds_of(raw_set);
   const auto [x0, x1] = copies(cx, b.xlo, b.xhi, field);
   const auto [y0, y1] = copies(cy, b.ylo, b.yhi, field);
   // The band: [min, max] on a circular axis, the set's own extent (padded) on a linear one.
@@ -204,11 +220,24 @@ PolygonRestriction::PolygonRestriction(std::shared_ptr<const Domain> domain,
 }
 
 void PolygonRestriction::init(std::unique_ptr<Polygon_set_2> raw, const std::string& field) {
-  band_ =
-      std::make_shared<const PlaneSet>(on_band(plane_, std::move(raw), member(field, "points")));
-  extended_ = plane_.neighbours().empty()
-                  ? band_
-                  : std::make_shared<const PlaneSet>(extended(plane_, *band_));
+  check_periods(plane_, *raw, member(field, "points"));  // its errors now, not at first use
+  raw_ = std::move(raw);
+  field_ = member(field, "points");
+}
+
+const PlaneSet& PolygonRestriction::band() const {
+  std::call_once(built_, [this] {
+    band_ = std::make_shared<const PlaneSet>(on_band(plane_, *raw_, field_));
+    extended_ = plane_.neighbours().empty()
+                    ? band_
+                    : std::make_shared<const PlaneSet>(extended(plane_, *band_));
+  });
+  return *band_;
+}
+
+const PlaneSet& PolygonRestriction::extended_set() const {
+  band();
+  return *extended_;
 }
 
 RegionPtr PolygonRestriction::apply(const RegionPtr& region) const {
@@ -231,7 +260,7 @@ RegionPtr PolygonRestriction::apply(const RegionPtr& region) const {
   if (polytopes) {
     // Convex polytopes over this plane are exact polygon sets too.
     if (const auto p = PolygonRegion::from_polytopes(domain_, plane_, polytopes->parts()))
-      return mode_ == Mode::keep ? p->keep_set(*band_) : p->forbid_set(*band_);
+      return mode_ == Mode::keep ? p->keep_set(band()) : p->forbid_set(band());
   }
   if (const BoxList* boxes = region->as_boxes()) {
     // Boxes the set leaves alone or removes whole, told without a Boolean operation (exact):
@@ -246,7 +275,7 @@ RegionPtr PolygonRestriction::apply(const RegionPtr& region) const {
           flat = true;
           continue;
         }
-        const Verdict v = detail::classify(r, *band_);
+        const Verdict v = detail::classify(r, band());
         all_inside = all_inside && v == Verdict::inside;
         all_outside = all_outside && v == Verdict::outside;
       }
@@ -256,20 +285,20 @@ RegionPtr PolygonRestriction::apply(const RegionPtr& region) const {
       if (mode_ == Mode::forbid && all_inside)
         return std::make_shared<BoxRegion>(domain_, BoxList{});
       if (mode_ == Mode::keep && all_inside) return region;
-      if (mode_ == Mode::keep && all_outside && apart(*boxes, plane_, *band_))
+      if (mode_ == Mode::keep && all_outside && apart(*boxes, plane_, band()))
         return std::make_shared<BoxRegion>(domain_, BoxList{});
     }
     const auto polygons = PolygonRegion::from_boxes(domain_, plane_, as_span(*boxes));
-    return mode_ == Mode::keep ? polygons->keep_set(*band_) : polygons->forbid_set(*band_);
+    return mode_ == Mode::keep ? polygons->keep_set(band()) : polygons->forbid_set(band());
   }
   if (const auto* p = dynamic_cast<const PolygonRegion*>(region.get()))
     if (p->plane().first() == plane_.first() && p->plane().second() == plane_.second())
-      return mode_ == Mode::keep ? p->keep_set(*band_) : p->forbid_set(*band_);
+      return mode_ == Mode::keep ? p->keep_set(band()) : p->forbid_set(band());
   return region->constrain(shared_from_this());
 }
 
 bool PolygonRestriction::admits(const Point& x) const {
-  const CGAL::Oriented_side s = extended_->side(detail::plane_point(plane_, x));
+  const CGAL::Oriented_side s = extended_set().side(detail::plane_point(plane_, x));
   // keep: x ∈ F (closed); forbid: x outside the interior of R.
   return mode_ == Mode::keep ? s != CGAL::ON_NEGATIVE_SIDE : s != CGAL::ON_POSITIVE_SIDE;
 }
@@ -282,7 +311,7 @@ Verdict PolygonRestriction::classify(const Box& b) const {
   if (!parts.full.empty()) {
     // keep: cl(F) = F. forbid: cl(F) is the complement of R's interior, so b lies in it when
     // b's interior misses R, and b's interior misses it when b ⊂ R.
-    const Verdict v = detail::classify(rs, *band_);
+    const Verdict v = detail::classify(rs, band());
     if (keep || v == Verdict::boundary) return v;
     return v == Verdict::inside ? Verdict::outside : Verdict::inside;
   }
@@ -292,13 +321,13 @@ Verdict PolygonRestriction::classify(const Box& b) const {
   for (const detail::Seg& s : parts.flat) {
     if (keep) {
       pieces.clear();
-      detail::clip_out(s, *band_, plane_, pieces);
+      detail::clip_out(s, band(), plane_, pieces);
       all_in = all_in && pieces.empty();
       pieces.clear();
-      detail::clip_in(s, *band_, plane_, pieces);
+      detail::clip_in(s, band(), plane_, pieces);
       none_in = none_in && pieces.empty();
     } else {
-      const detail::InteriorMeet m = detail::interior_meet(s, *extended_);
+      const detail::InteriorMeet m = detail::interior_meet(s, extended_set());
       all_in = all_in && !m.some;
       none_in = none_in && m.all;
     }
@@ -336,7 +365,7 @@ double PolygonRestriction::clearance(const Domain&, const Point& x) const {
       best = std::min(best, std::hypot(ux - t * vx, uy - t * vy));
     }
   };
-  for (const Polygon_with_holes_2& p : extended_->polygons()) {
+  for (const Polygon_with_holes_2& p : extended_set().polygons()) {
     visit(p.outer_boundary());
     for (const Polygon_2& h : p.holes())
       visit(h);

@@ -104,13 +104,24 @@ RegionPtr PolytopeRegion::keep_any(const std::shared_ptr<const Domain>& domain,
 RegionPtr PolytopeRegion::forbid_all(const std::shared_ptr<const Domain>& domain,
                                      std::span<const Polytope> parts,
                                      std::span<const Polytope> sets) {
-  // cl(cl(A \ R_1) \ R_2) = cl(A \ (R_1 ∪ R_2)) for closed R_1, R_2.
-  std::vector<Polytope> cur(parts.begin(), parts.end());
+  // cl(cl(A \ R_1) \ R_2) = cl(A \ (R_1 ∪ R_2)) for closed R_1, R_2. A part whose box the
+  // set's box does not cut is kept as it is, without a copy (a polygon's many convex parts
+  // each meet few of the region's parts).
+  std::vector<Polytope> cur(parts.begin(), parts.end()), next;
+  PolytopeList out;
   for (const Polytope& r : sets) {
-    PolytopeList out;
-    for (const Polytope& p : cur)
+    next.clear();
+    for (Polytope& p : cur) {
+      if (!cuts(*domain, p.box, r.box)) {
+        next.push_back(std::move(p));
+        continue;
+      }
+      out.clear();
       subtract(*domain, p, r, out);
-    cur.assign(out.begin(), out.end());
+      for (Polytope& o : out)
+        next.push_back(std::move(o));
+    }
+    std::swap(cur, next);
   }
   return make(domain, std::move(cur));
 }

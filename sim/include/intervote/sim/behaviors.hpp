@@ -63,5 +63,13 @@ RestrictionPtr avoid_box_restriction(const std::shared_ptr<const Domain>& domain
 RestrictionPtr avoid_exact_restriction(const std::shared_ptr<const Domain>& domain, Vec2 p, Cell c);
 // Whether this build has the exact restriction (intervote::nlopt).
 bool exact_restriction_available();
+// The polygon one: forbid a polygon holding every (speed, heading) whose move from p ends in
+// the closed cell c (cell_polygon.hpp: at most kCellPolygonTolerance of speed more), exact in
+// intervote::cgal. Nothing when the cell is out of reach. Throws InputError("restriction", ...)
+// in a build without it.
+RestrictionPtr avoid_polygon_restriction(const std::shared_ptr<const Domain>& domain, Vec2 p,
+                                         Cell c);
+// Whether this build has the polygon restriction (intervote::cgal).
+bool polygon_restriction_available();
 
 }  // namespace intervote::sim

@@ -23,6 +23,8 @@ Vec2 displacement(double speed, double heading);
 Vec2 moved(Vec2 p, double speed, double heading);
 // The heading from p toward q, in [0, 360); 0 when p == q.
 double bearing(Vec2 p, Vec2 q);
+// Heading x seen from heading y: x - y in (-180, 180] (degrees).
+double relative_bearing(double x, double y);
 double distance(Vec2 p, Vec2 q);
 // Distance from p to the nearest and to the farthest point of the closed cell c.
 double near_distance(Vec2 p, Cell c);

@@ -13,8 +13,9 @@ namespace intervote::sim {
 
 // AvoidObstacle's restriction (docs/design.md §6): box, the paper's heading sector × speeds from
 // the obstacle's near distance; exact, the coupled set of (speed, heading) whose move ends in the
-// obstacle's cell (a nonlinear restriction of intervote::nlopt).
-enum class RestrictionForm { box, exact };
+// obstacle's cell (a nonlinear restriction of intervote::nlopt); polygon, that set enclosed in
+// a polygon within 2^-5 of speed (intervote::cgal, applied exactly by the linear route).
+enum class RestrictionForm { box, exact, polygon };
 // What a discrete AvoidObstacle proposes: one heading (the bound of the obstacle's sector nearer
 // the current heading), or both bounds (no-indiff-2). Interval proposals are one arc either way.
 enum class AvoidProposals { one, bounds };
@@ -29,8 +30,8 @@ struct Method {
 };
 
 // The paper's six (no-indiff-1, no-indiff-2, product, median-before, median-after,
-// one-of-result), then exact-median-before, exact-median-after, exact-one-of-result, then the
-// core's baselines (priority, fusion, context-steering, damn).
+// one-of-result), then exact-median-before, exact-median-after, exact-one-of-result, the same
+// three with polygon-, then the core's baselines (priority, fusion, context-steering, damn).
 std::vector<std::string> builtin_method_names();
 // The six of the paper's Table 2, the default experiment.
 std::vector<std::string> paper_method_names();
@@ -43,14 +44,15 @@ Method method_by_name(std::string_view name, const std::string& field = "method"
 // GoFast). Methods are read with it, so "baseline": "priority" ranks the simulator's behaviours.
 Registry simulator_registry(Registry base = core_registry());
 
-// Whether this build can run the method (the exact restriction needs intervote::nlopt).
+// Whether this build can run the method (the exact restriction needs intervote::nlopt, the
+// polygon one intervote::cgal).
 bool available(const Method& m);
 // Throws InputError("method", ...) naming the method when this build cannot run it.
 void require_available(const Method& m);
 
 // A method written in JSON (docs/simulator.md): {"name": ..., "preset": a built-in method,
-// "restriction": "box"|"exact", "avoid": "one"|"bounds", and any of the core's option keys
-// "alternatives", "indifference", "before", "split", "agenda_cap", "preference", "vote",
+// "restriction": "box"|"polygon"|"exact", "avoid": "one"|"bounds", and any of the core's option
+// keys "alternatives", "indifference", "before", "split", "agenda_cap", "preference", "vote",
 // "select"}. The preset gives the starting point (the core's defaults without one); the other
 // keys override it. A string is a built-in name. Throws InputError naming the offending key.
 // `reader` reads the core's option keys with its registry (under simulator_registry()'s

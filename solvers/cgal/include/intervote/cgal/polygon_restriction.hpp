@@ -2,6 +2,7 @@
 
 #include <array>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,7 +57,7 @@ class PolygonRestriction final : public Restriction, public Distances {
   Mode mode() const { return mode_; }
   const Plane& plane() const { return plane_; }
   // The polygon on the band of the plane (cut at the seams): F for keep, R for forbid.
-  const PlaneSet& set() const { return *band_; }
+  const PlaneSet& set() const { return band(); }
   // The polygon as convex polytopes on the band, when it goes the linear route (else nullptr).
   const std::vector<linear::Polytope>* convex_parts() const {
     return convex_ ? &*convex_ : nullptr;
@@ -77,12 +78,18 @@ class PolygonRestriction final : public Restriction, public Distances {
   std::shared_ptr<const Domain> domain_;
   Plane plane_;
   Mode mode_;
-  std::shared_ptr<const PlaneSet> band_;
-  // The band set and its copies one period away: a point on a seam sees both sides of it.
-  std::shared_ptr<const PlaneSet> extended_;
   std::optional<std::vector<linear::Polytope>> convex_;
+  // The polygon set as given (checked), the band set and its copies one period away (a point
+  // on a seam sees both sides of it). The band sets are built on first use: most of a
+  // restriction's cost, never needed by a polygon that goes the linear route on box regions.
+  std::shared_ptr<const Polygon_set_2> raw_;
+  std::string field_;
+  mutable std::once_flag built_;
+  mutable std::shared_ptr<const PlaneSet> band_, extended_;
 
   void init(std::unique_ptr<Polygon_set_2> raw, const std::string& field);
+  const PlaneSet& band() const;
+  const PlaneSet& extended_set() const;
 };
 
 }  // namespace intervote::cgal
