@@ -2,11 +2,10 @@
 // Exit status: 0 success (a locked decision included), 2 invalid input or usage,
 // 3 a documented limit reached (e.g. the agenda cap), 1 an internal error.
 #include <iostream>
-#include <new>
 #include <vector>
 
 #include "commands.hpp"
-#include "intervote/error.hpp"
+#include "exit_status.hpp"
 #include "intervote/version.hpp"
 
 int main(int argc, char** argv) {
@@ -33,18 +32,8 @@ int main(int argc, char** argv) {
     }
     for (const cli::Command& c : commands)
       if (c.app->parsed()) return c.run();
-  } catch (const InputError& e) {
-    std::cerr << "intervote: " << e.what() << '\n';
-    return 2;
-  } catch (const LimitError& e) {
-    std::cerr << "intervote: " << e.what() << '\n';
-    return 3;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "intervote: out of memory\n";
-    return 3;
-  } catch (const std::exception& e) {
-    std::cerr << "intervote: internal error: " << e.what() << '\n';
-    return 1;
+  } catch (...) {
+    return cli::report_error(std::current_exception(), std::cerr);
   }
   return 2;
 }
