@@ -41,24 +41,26 @@ std::string nullable(const std::optional<double>& v) {
 }  // namespace
 
 void write_runs_csv(const Store& store, std::ostream& out) {
-  out << "experiment,experiment_seed,method,rate,run,seed,success,steps,locked_no_action,"
+  out << "experiment,experiment_seed,world,method,rate,run,seed,success,steps,locked_no_action,"
          "locked_blocked,decision_us_mean,decision_us_median,decision_us_max,agenda_mean,"
          "agenda_max,smoothness,clearance_min\n";
-  for (const ExperimentRecord& e : store.experiments())
+  for (const ExperimentRecord& e : store.experiments()) {
+    const std::string world = field(world_name(e));
     for (const sim::RunResult& r : store.runs(e.id))
-      out << e.id << ',' << e.seed << ',' << field(r.method) << ',' << number(r.rate) << ','
-          << r.run << ',' << r.seed << ',' << (r.success ? 1 : 0) << ',' << r.steps << ','
-          << r.locked_no_action << ',' << r.locked_blocked << ',' << number(r.decision_us_mean)
-          << ',' << number(r.decision_us_median) << ',' << number(r.decision_us_max) << ','
-          << number(r.agenda_mean) << ',' << r.agenda_max << ',' << nullable(r.smoothness) << ','
-          << nullable(r.clearance_min) << '\n';
+      out << e.id << ',' << e.seed << ',' << world << ',' << field(r.method) << ','
+          << number(r.rate) << ',' << r.run << ',' << r.seed << ',' << (r.success ? 1 : 0) << ','
+          << r.steps << ',' << r.locked_no_action << ',' << r.locked_blocked << ','
+          << number(r.decision_us_mean) << ',' << number(r.decision_us_median) << ','
+          << number(r.decision_us_max) << ',' << number(r.agenda_mean) << ',' << r.agenda_max << ','
+          << nullable(r.smoothness) << ',' << nullable(r.clearance_min) << '\n';
+  }
 }
 
 void write_experiments_csv(const Store& store, std::ostream& out) {
-  out << "experiment,seed,version,host,date,parameters\n";
+  out << "experiment,seed,world,version,host,date,parameters\n";
   for (const ExperimentRecord& e : store.experiments())
-    out << e.id << ',' << e.seed << ',' << field(e.version) << ',' << field(e.host) << ','
-        << field(e.date) << ',' << field(e.parameters) << '\n';
+    out << e.id << ',' << e.seed << ',' << field(world_name(e)) << ',' << field(e.version) << ','
+        << field(e.host) << ',' << field(e.date) << ',' << field(e.parameters) << '\n';
 }
 
 void write_steps_csv(const Store& store, std::ostream& out) {

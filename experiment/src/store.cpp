@@ -373,6 +373,13 @@ std::string Store::integrity_check() const {
   return out;
 }
 
+std::string world_name(const ExperimentRecord& record) {
+  const nlohmann::json parameters = nlohmann::json::parse(record.parameters, nullptr, false);
+  if (!parameters.is_object() || !parameters.contains("world")) return "";
+  const nlohmann::json& world = parameters["world"];
+  return world.is_string() ? world.get<std::string>() : world.dump();
+}
+
 bool same_result(const sim::RunResult& a, const sim::RunResult& b) {
   return a.method == b.method && a.rate == b.rate && a.run == b.run && a.seed == b.seed &&
          a.success == b.success && a.steps == b.steps && a.locked_no_action == b.locked_no_action &&

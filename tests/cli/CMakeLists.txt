@@ -1,5 +1,6 @@
 # The CLI contract, through the real binary.
-intervote_test(test_cli cli_test.cpp jsonl_test.cpp messages_test.cpp repeat_test.cpp)
+intervote_test(test_cli cli_test.cpp jsonl_test.cpp messages_test.cpp repeat_test.cpp
+               sweep_test.cpp)
 target_compile_definitions(test_cli PRIVATE
   INTERVOTE_BIN="$<TARGET_FILE:intervote>"
   INTERVOTE_EXAMPLES="${PROJECT_SOURCE_DIR}/docs/examples")

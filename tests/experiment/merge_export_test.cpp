@@ -42,17 +42,21 @@ std::string runs_csv(const std::filesystem::path& file) {
   return out.str();
 }
 
-// The CSV without the decision-time columns (wall-clock).
+// The CSV without the decision-time columns (wall-clock), found by the header's names.
 std::string without_times(const std::string& csv) {
   std::istringstream in(csv);
   std::string line, out;
+  std::vector<bool> timing;
   while (std::getline(in, line)) {
     std::vector<std::string> cells;
     std::stringstream ss(line);
     for (std::string cell; std::getline(ss, cell, ',');)
       cells.push_back(cell);
+    if (timing.empty())
+      for (const std::string& name : cells)
+        timing.push_back(name.rfind("decision_us", 0) == 0);
     for (std::size_t i = 0; i < cells.size(); ++i)
-      if (i < 10 || i > 12) out += cells[i] + ',';
+      if (i >= timing.size() || !timing[i]) out += cells[i] + ',';
     out += '\n';
   }
   return out;
@@ -150,7 +154,8 @@ TEST(experiment_export, RunsCsvIsTidy) {
   const auto file = dir.file("a.sqlite");
   {
     Store store(file);
-    const std::int64_t id = store.open_experiment({{"note", "a, \"quoted\" value"}}, 5);
+    const std::int64_t id =
+        store.open_experiment({{"note", "a, \"quoted\" value"}, {"world", "edge, wrapped"}}, 5);
     sim::RunResult r;
     r.method = "odd,name";
     r.rate = 12.5;
@@ -180,15 +185,20 @@ TEST(experiment_export, RunsCsvIsTidy) {
   ASSERT_EQ(files.size(), 3u);
   EXPECT_EQ(
       read(dir.file("csv") / "runs.csv"),
-      "experiment,experiment_seed,method,rate,run,seed,success,steps,locked_no_action,"
+      "experiment,experiment_seed,world,method,rate,run,seed,success,steps,locked_no_action,"
       "locked_blocked,decision_us_mean,decision_us_median,decision_us_max,agenda_mean,"
       "agenda_max,smoothness,clearance_min\n"
-      "1,5,b,12.5,3,18446744073709551615,0,34,2,1,120.25,100,1e+06,0.1,9,,\n"
-      "1,5,\"odd,name\",12.5,3,18446744073709551615,1,34,2,1,120.25,100,1e+06,0.1,9,12.5,0\n");
+      "1,5,\"edge, wrapped\",b,12.5,3,18446744073709551615,0,34,2,1,120.25,100,1e+06,0.1,9,,\n"
+      "1,5,\"edge, "
+      "wrapped\",\"odd,name\",12.5,3,18446744073709551615,1,34,2,1,120.25,100,1e+06,0.1,9,12.5,"
+      "0\n");
   const std::string experiments = read(dir.file("csv") / "experiments.csv");
-  EXPECT_EQ(experiments.rfind("experiment,seed,version,host,date,parameters\n1,5,", 0), 0u)
+  EXPECT_EQ(experiments.rfind(
+                "experiment,seed,world,version,host,date,parameters\n1,5,\"edge, wrapped\",", 0),
+            0u)
       << experiments;
-  EXPECT_NE(experiments.find(",\"{\"\"note\"\":\"\"a, \\\"\"quoted\\\"\" value\"\"}\"\n"),
+  EXPECT_NE(experiments.find(",\"{\"\"note\"\":\"\"a, \\\"\"quoted\\\"\" value\"\",\"\"world\"\":"
+                             "\"\"edge, wrapped\"\"}\"\n"),
             std::string::npos)
       << experiments;
   EXPECT_EQ(read(dir.file("csv") / "steps.csv"),

@@ -12,11 +12,12 @@ namespace intervote::experiment {
 // locale), ordered by experiment, method, rate and run whatever the order the runs were computed
 // in.
 
-// One row per run: experiment, experiment_seed, method, rate, run, seed, success (0/1), steps,
-// locked_no_action, locked_blocked, decision_us_mean, decision_us_median, decision_us_max,
-// agenda_mean, agenda_max, smoothness, clearance_min (these two empty when NULL).
+// One row per run: experiment, experiment_seed, world (world_name: empty outside a sweep), method,
+// rate, run, seed, success (0/1), steps, locked_no_action, locked_blocked, decision_us_mean,
+// decision_us_median, decision_us_max, agenda_mean, agenda_max, smoothness, clearance_min (these
+// two empty when NULL).
 void write_runs_csv(const Store& store, std::ostream& out);
-// One row per experiment: experiment, seed, version, host, date, parameters (JSON).
+// One row per experiment: experiment, seed, world, version, host, date, parameters (JSON).
 void write_experiments_csv(const Store& store, std::ostream& out);
 // One row per traced step: experiment, method, rate, run, step, x, y, speed, heading, lock,
 // decision_us, agenda (speed, heading and lock empty when NULL).

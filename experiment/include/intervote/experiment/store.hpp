@@ -36,6 +36,10 @@ struct ExperimentRecord {
   std::string date;  // creation time, ISO 8601 UTC
 };
 
+// The name of the world an experiment ran in when it was one world of a sweep (its parameters'
+// "world" key, docs/sweeps.md); empty for an experiment of one unnamed world.
+std::string world_name(const ExperimentRecord& record);
+
 // The identity of a run within an experiment.
 struct RunKey {
   std::string method;
