@@ -18,6 +18,17 @@ option(INTERVOTE_WITH_CGAL "Build intervote::cgal (exact polygon restrictions, n
 option(INTERVOTE_WITH_LINEAR "Build intervote::linear (linear restrictions, polytope regions; needs Eigen and CGAL)" ON)
 option(INTERVOTE_WITH_NLOPT "Build intervote::nlopt (nonlinear restrictions, needs NLopt; its tests muparser)" ON)
 option(INTERVOTE_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+# MPI for `intervote experiment --mpi` only: the program links it, no library does. On by
+# default when an MPI is found (Debian: libopenmpi-dev).
+if(INTERVOTE_BUILD_CLI AND (NOT DEFINED INTERVOTE_WITH_MPI OR INTERVOTE_WITH_MPI))
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only: no deprecated C++ bindings
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+option(INTERVOTE_WITH_MPI "Build `intervote experiment --mpi` (needs MPI)" ${MPI_CXX_FOUND})
+if(INTERVOTE_WITH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "INTERVOTE_WITH_MPI needs an MPI for C++ (Debian: libopenmpi-dev "
+                      "openmpi-bin), or -DINTERVOTE_WITH_MPI=OFF")
+endif()
 
 if(INTERVOTE_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -53,6 +64,7 @@ intervote_requires(INTERVOTE_BUILD_CLI INTERVOTE_BUILD_IO INTERVOTE_BUILD_SIM
 intervote_requires(INTERVOTE_BUILD_TESTS INTERVOTE_BUILD_IO)
 intervote_requires(INTERVOTE_BUILD_BENCHMARKS INTERVOTE_BUILD_IO)
 intervote_requires(INTERVOTE_BUILD_FUZZERS INTERVOTE_BUILD_IO)
+intervote_requires(INTERVOTE_WITH_MPI INTERVOTE_BUILD_CLI)
 
 include(GNUInstallDirs)
 

@@ -18,12 +18,24 @@
 #include "intervote/sim/method.hpp"
 #include "options.hpp"
 #include "sweep.hpp"
+#if INTERVOTE_WITH_MPI
+#include "mpi_sweep.hpp"
+#endif
 
 namespace intervote::cli {
 
 namespace {
 
 int run(const ExperimentArgs& a) {
+  if (a.mpi) {
+#if INTERVOTE_WITH_MPI
+    return run_mpi_sweep(a);
+#else
+    throw InputError("mpi",
+                     "this intervote was built without MPI (configure with an MPI "
+                     "installed, e.g. Debian's libopenmpi-dev, and -DINTERVOTE_WITH_MPI=ON)");
+#endif
+  }
   const ExperimentSetup setup =
       read_setup(a, a.config.empty() ? std::nullopt : std::optional(read_input(a.config)));
   const experiment::Shard shard =
@@ -51,9 +63,9 @@ Command add_experiment(CLI::App& app) {
   auto a = std::make_shared<ExperimentArgs>();
   CLI::App* sub = app.add_subcommand(
       "experiment",
-      "Run the paper's experiment (an agent crossing a grid of moving obstacles) for methods x "
-      "change rates x runs into a SQLite database, then print a summary. Stored runs are "
-      "skipped: an interrupted experiment resumes where it stopped.");
+      "Run the paper's experiment (an agent crossing a grid of moving obstacles) for worlds x "
+      "methods x change rates x runs into a SQLite database, then print a summary. Stored runs "
+      "are skipped: an interrupted experiment resumes where it stopped.");
   sub->add_option("CONFIG", a->config,
                   "JSON configuration {\"sim\": {...}, \"worlds\": [...], \"methods\": [...], "
                   "\"rates\": [...], \"runs\": N, \"seed\": S} (docs/sweeps.md); default the "
@@ -81,6 +93,9 @@ Command add_experiment(CLI::App& app) {
   sub->add_option("--shard", a->shard,
                   "K/N: run only the K-th of N disjoint parts (merge them with `intervote merge`)");
   sub->add_flag("--trace", a->trace, "also store every step (the steps table)");
+  sub->add_flag("--mpi", a->mpi,
+                "spread the runs over the ranks of `mpirun -n N intervote experiment ... --mpi`; "
+                "rank 0 merges them into the database (docs/sweeps.md)");
   return {sub, [a, runs, seed] {
             a->runs_given = runs->count() > 0;
             a->seed_given = seed->count() > 0;

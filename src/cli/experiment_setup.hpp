@@ -28,6 +28,7 @@ struct ExperimentArgs {
   std::size_t jobs = 1;
   std::string shard;
   bool trace = false;
+  bool mpi = false;
   bool runs_given = false, seed_given = false;  // on the command line (it wins over the config)
 };
 

@@ -3,6 +3,7 @@ intervote_test(test_cli cli_test.cpp jsonl_test.cpp messages_test.cpp repeat_tes
                sweep_test.cpp)
 target_compile_definitions(test_cli PRIVATE
   INTERVOTE_BIN="$<TARGET_FILE:intervote>"
+  INTERVOTE_TEST_MPI=$<BOOL:${INTERVOTE_WITH_MPI}>
   INTERVOTE_EXAMPLES="${PROJECT_SOURCE_DIR}/docs/examples")
 add_dependencies(test_cli intervote)
 if(TARGET intervote_nlopt)

@@ -184,4 +184,15 @@ TEST(CliSweep, BadWorldsNameTheField) {
   EXPECT_FALSE(fs::exists(db));  // refused before any file is made
 }
 
+#if !INTERVOTE_TEST_MPI
+// A build without MPI says so (a build with it runs tests/experiment/mpi_sweep.sh).
+TEST(CliSweep, MpiNeedsABuildWithMpi) {
+  const std::string db = scratch("mpi.sqlite");
+  const Bounded r = run({"experiment", "--db", db, "--runs", "1", "--mpi"});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("intervote: mpi: this intervote was built without MPI", 0), 0u) << r.err;
+  EXPECT_FALSE(fs::exists(db));
+}
+#endif
+
 }  // namespace

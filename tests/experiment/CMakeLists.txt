@@ -32,6 +32,14 @@ if(TARGET intervote)
   set_tests_properties(experiment_end_to_end PROPERTIES TIMEOUT 120)
 endif()
 
+# `mpirun -n 2 intervote experiment --mpi` gives the rows of --jobs 1, resumes, fails cleanly.
+if(TARGET intervote AND INTERVOTE_WITH_MPI)
+  add_test(NAME experiment_mpi_sweep
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.sh $<TARGET_FILE:intervote>
+                   ${MPIEXEC_EXECUTABLE} ${INTERVOTE_PYTHON})
+  set_tests_properties(experiment_mpi_sweep PROPERTIES TIMEOUT 300)
+endif()
+
 # The growth sweep (intervote growth's library part) on hand-counted cases.
 experiment_test(test_experiment_growth growth_test.cpp)
 experiment_test(test_experiment_growth_plot growth_plot_test.cpp)
