@@ -74,6 +74,20 @@ TEST(experiment_store, ReopeningFindsTheSameExperiment) {
   EXPECT_EQ(store.experiments().size(), 3u);
 }
 
+// A sweep's world is named in its experiment's parameters; an experiment of one world is not.
+TEST(experiment_store, WorldNameComesFromTheParameters) {
+  TempDir dir;
+  Store store(dir.file("a.sqlite"));
+  const std::int64_t plain = store.open_experiment(kParameters, 7);
+  nlohmann::json named = kParameters;
+  named["world"] = "dense, wrapped";
+  const std::int64_t world = store.open_experiment(named, 7);
+  EXPECT_NE(world, plain);  // the name is part of the record
+  EXPECT_EQ(world_name(store.experiment(plain)), "");
+  EXPECT_EQ(world_name(store.experiment(world)), "dense, wrapped");
+  EXPECT_EQ(world_name(ExperimentRecord{}), "");  // no parameters at all
+}
+
 TEST(experiment_store, WritesEachRunOnce) {
   TempDir dir;
   Store store(dir.file("a.sqlite"));
