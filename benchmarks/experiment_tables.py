@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Prints the tables of docs/results.md (Markdown) from an intervote experiment database.
 
-    experiment_tables.py FILE.sqlite [--experiment ID]
+    experiment_tables.py FILE.sqlite [--experiment ID | --world NAME]
 
 1. per method and change rate: runs, success %, mean steps to the target (successful runs),
    locked steps % of a run's steps (all, no action, blocked: means over runs), decision time
@@ -17,6 +17,9 @@ import math
 import os
 import sqlite3
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_experiment import world_of  # noqa: E402  (after the path above)
 
 PAPER_ORDER = ["no-indiff-1", "no-indiff-2", "product", "median-before", "median-after",
                "one-of-result"]
@@ -53,13 +56,19 @@ class Stats:
         self.agenda = mean([r[6] for r in runs])
 
 
-def load(path, wanted):
+def load(path, wanted, world=None):
     if not os.path.exists(path):
         raise SystemExit(f"tables: {path}: no such file")
     db = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
-    ids = [row[0] for row in db.execute("SELECT id FROM experiments ORDER BY id")]
+    rows = db.execute("SELECT id, parameters FROM experiments ORDER BY id").fetchall()
+    ids = [row[0] for row in rows]
     if not ids:
         raise SystemExit(f"tables: {path}: no experiment recorded")
+    if world is not None:
+        named = [i for i, parameters in rows if world_of(parameters) == world]
+        if not named:
+            raise SystemExit(f"tables: {path}: no world '{world}'")
+        wanted = named[-1]
     experiment = wanted if wanted is not None else ids[-1]
     if experiment not in ids:
         raise SystemExit(f"tables: {path}: no experiment {experiment} (there are {ids})")
@@ -85,9 +94,11 @@ def rate_text(r):
 def main(argv):
     parser = argparse.ArgumentParser(prog="experiment_tables.py", description=__doc__.splitlines()[0])
     parser.add_argument("database", metavar="FILE.sqlite")
-    parser.add_argument("--experiment", type=int, metavar="ID")
+    which = parser.add_mutually_exclusive_group()
+    which.add_argument("--experiment", type=int, metavar="ID")
+    which.add_argument("--world", metavar="NAME", help="the experiment of this world of a sweep")
     args = parser.parse_args(argv)
-    experiment, groups = load(args.database, args.experiment)
+    experiment, groups = load(args.database, args.experiment, args.world)
     methods = order(groups)
 
     print(f"Experiment {experiment} of `{args.database}`.\n")

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Draws the paper's figures from an intervote experiment database.
 
-    plot_experiment.py FILE.sqlite OUTDIR [--experiment ID]
+    plot_experiment.py FILE.sqlite OUTDIR [--experiment ID | --world NAME]
 
 Writes into OUTDIR, as PNG and SVG, one line per method over the change rate with 95% confidence
 intervals:
@@ -15,6 +15,7 @@ Exit status: 0 done, 2 bad arguments or an unusable database.
 """
 
 import argparse
+import json
 import math
 import os
 import sqlite3
@@ -81,18 +82,42 @@ def open_database(path):
     return db
 
 
-def choose_experiment(db, path, wanted):
-    ids = [row[0] for row in db.execute("SELECT id FROM experiments ORDER BY id")]
+def world_of(parameters):
+    """The world's name of an experiment of a sweep (docs/sweeps.md); None outside one."""
+    try:
+        world = json.loads(parameters).get("world")
+    except (ValueError, AttributeError):
+        return None
+    return world if isinstance(world, str) else None
+
+
+def choose_experiment(db, path, wanted, world=None):
+    rows = db.execute("SELECT id, parameters FROM experiments ORDER BY id").fetchall()
+    ids = [row[0] for row in rows]
+    worlds = {row[0]: world_of(row[1]) for row in rows}
     if not ids:
         raise UsageError(f"{path}: no experiment recorded")
+    if world is not None:
+        named = [i for i in ids if worlds[i] == world]
+        if not named:
+            known = ", ".join(w for w in worlds.values() if w is not None) or "none"
+            raise UsageError(f"{path}: no world '{world}' (there are: {known})")
+        return named[-1]
     if wanted is not None:
         if wanted not in ids:
             raise UsageError(f"{path}: no experiment {wanted} (there are {ids})")
         return wanted
     if len(ids) > 1:
-        print(f"plot_experiment: {path} holds experiments {ids}; plotting the last, "
-              f"{ids[-1]} (choose with --experiment)", file=sys.stderr)
+        listed = ", ".join(f"{i} ({worlds[i]})" if worlds[i] else str(i) for i in ids)
+        print(f"plot_experiment: {path} holds experiments {listed}; plotting the last, "
+              f"{ids[-1]} (choose with --experiment or --world)", file=sys.stderr)
     return ids[-1]
+
+
+def world_title(db, experiment):
+    row = db.execute("SELECT parameters FROM experiments WHERE id = ?", (experiment,)).fetchone()
+    world = world_of(row[0]) if row else None
+    return f" (world {world})" if world else ""
 
 
 def load_runs(db, experiment):
@@ -202,18 +227,21 @@ def main(argv):
                     "intervals) from an intervote experiment database, as PNG and SVG.")
     parser.add_argument("database", metavar="FILE.sqlite", help="results of intervote experiment")
     parser.add_argument("outdir", metavar="OUTDIR", help="directory for the figures (created)")
-    parser.add_argument("--experiment", type=int, metavar="ID",
-                        help="experiment id when the file holds several (default: the last)")
+    which = parser.add_mutually_exclusive_group()
+    which.add_argument("--experiment", type=int, metavar="ID",
+                       help="experiment id when the file holds several (default: the last)")
+    which.add_argument("--world", metavar="NAME", help="the experiment of this world of a sweep")
     args = parser.parse_args(argv)
     try:
         db = open_database(args.database)
-        experiment = choose_experiment(db, args.database, args.experiment)
+        experiment = choose_experiment(db, args.database, args.experiment, args.world)
         groups = load_runs(db, experiment)
         if not groups:
             raise UsageError(f"{args.database}: experiment {experiment} has no runs")
         n = sum(len(runs) for rates in groups.values() for runs in rates.values())
         written = plot(groups, args.outdir,
-                       f"experiment {experiment}, {n} runs (shaded: 95% confidence interval)")
+                       f"experiment {experiment}{world_title(db, experiment)}, {n} runs "
+                       "(shaded: 95% confidence interval)")
     except UsageError as e:
         print(f"plot_experiment: {e}", file=sys.stderr)
         return 2

@@ -77,6 +77,29 @@ TEST(experiment_plot, DrawsTheFourFiguresAsPngAndSvg) {
   EXPECT_EQ(std::string(magic + 1, 3), "PNG");
 }
 
+// A sweep's file holds an experiment per world: --world picks one by name.
+TEST(experiment_plot, ChoosesAWorldOfASweep) {
+  TempDir dir;
+  const auto file = dir.file("sweep.sqlite");
+  {
+    Store store(file);
+    RunnerOptions options;
+    options.progress_style = ProgressStyle::none;
+    for (const char* world : {"open", "dense"}) {
+      const std::int64_t id = store.open_experiment({{"world", world}}, 4);
+      run_experiment(store, id, make_plan({"median-after"}, {5, 15}, 3, 4), fake_result, options);
+    }
+  }
+  const Outcome dense = plot(quoted(file) + " " + quoted(dir.file("dense")) + " --world dense");
+  EXPECT_EQ(dense.status, 0) << dense.output;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("dense") / "locked.svg")) << dense.output;
+  EXPECT_EQ(dense.output.find("holds experiments"), std::string::npos) << dense.output;
+  const Outcome unknown = plot(quoted(file) + " " + quoted(dir.file("o")) + " --world wrap");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.output.find("no world 'wrap' (there are: open, dense)"), std::string::npos)
+      << unknown.output;
+}
+
 TEST(experiment_plot, ClearErrors) {
   TempDir dir;
   const Outcome missing = plot(quoted(dir.file("missing.sqlite")) + " " + quoted(dir.file("o")));
