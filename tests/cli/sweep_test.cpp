@@ -119,7 +119,10 @@ TEST(CliSweep, WorldsRunAsExperimentsOfTheirOwn) {
     "methods": ["no-indiff-1", "median-after"], "rates": [5, 25], "runs": 2, "seed": 3})");
   ASSERT_EQ(one.status, 0) << one.err;
   ASSERT_EQ(run({"export", alone, "--csv", csv_alone}).status, 0);
-  EXPECT_EQ(table(csv_alone + "/experiments.csv")[1][2], "");  // no world outside a sweep
+  // No world outside a sweep, and parameters without a "world" key: those of a database
+  // written before sweeps, so it resumes.
+  EXPECT_EQ(table(csv_alone + "/experiments.csv")[1][2], "");
+  EXPECT_EQ(slurp(csv_alone + "/experiments.csv").find("\"\"world\"\""), std::string::npos);
   const auto edge = results(csv + "/runs.csv", "obstacle-edge");
   EXPECT_EQ(edge.size(), 8u);
   EXPECT_EQ(edge, results(csv_alone + "/runs.csv", ""));
