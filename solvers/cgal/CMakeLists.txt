@@ -20,8 +20,17 @@ set_target_properties(intervote_cgal PROPERTIES EXPORT_NAME cgal OUTPUT_NAME int
 target_include_directories(intervote_cgal PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(intervote_cgal PUBLIC intervote::core intervote::io intervote::linear CGAL::CGAL
-                      PRIVATE $<BUILD_INTERFACE:intervote_warnings>)
+# CGAL is private: the public headers only declare the exact types. intervote::cgal_exact adds
+# what a translation unit including intervote/cgal/exact.hpp needs: CGAL's compile options,
+# which must match the library's (exact.hpp refuses to compile without them).
+target_link_libraries(intervote_cgal PUBLIC intervote::core intervote::io intervote::linear
+                      PRIVATE CGAL::CGAL $<BUILD_INTERFACE:intervote_warnings>)
+target_compile_definitions(intervote_cgal PRIVATE INTERVOTE_CGAL_EXACT)
+add_library(intervote_cgal_exact INTERFACE)
+add_library(intervote::cgal_exact ALIAS intervote_cgal_exact)
+set_target_properties(intervote_cgal_exact PROPERTIES EXPORT_NAME cgal_exact)
+target_link_libraries(intervote_cgal_exact INTERFACE intervote::cgal CGAL::CGAL)
+target_compile_definitions(intervote_cgal_exact INTERFACE INTERVOTE_CGAL_EXACT)
 
 # Regions are shared across threads for reading: CGAL's lazy exact numbers are thread-safe only
 # with CGAL_HAS_THREADS (Boost's threading support); fail at build time rather than race.
@@ -39,7 +48,7 @@ if(NOT INTERVOTE_CGAL_HAS_THREADS)
   message(FATAL_ERROR "intervote::cgal needs CGAL built with thread support (CGAL_HAS_THREADS)")
 endif()
 
-install(TARGETS intervote_cgal EXPORT intervoteTargets
+install(TARGETS intervote_cgal intervote_cgal_exact EXPORT intervoteTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/intervote/cgal DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/intervote)

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "cgal_support.hpp"
+#include "intervote/cgal/exact.hpp"
 #include "intervote/error.hpp"
 #include "intervote/random.hpp"
 #include "intervote/restriction/restriction.hpp"
@@ -42,6 +43,20 @@ std::vector<Box> piece_hulls(const RegionPtr& r) {
 
 // The hexagon of the benchmark: [1, 2] x [30, 60] with two triangles of height 0.5: area 45.
 const Ring kHexagon{{1, 30}, {2, 30}, {2.5, 45}, {2, 60}, {1, 60}, {0.5, 45}};
+
+// The exact types, complete through exact.hpp: a restriction's plane and set, a region's cells.
+TEST(PolygonCases, ExactAccessors) {
+  const PolygonRestriction r(kMotion, {"heading", "speed"}, Ring{{10, 0}, {20, 0}, {20, 1}}, {},
+                             PolygonRestriction::Mode::forbid);
+  EXPECT_EQ(r.plane().first(), 0u);  // the plane's order (speed, heading), not the field's
+  EXPECT_EQ(r.plane().y().name, "heading");
+  EXPECT_EQ(r.set().area(), intervote::cgal::FT(5));
+  const std::vector<Box> one{{{0, 1}, {0, 10}}};
+  const auto p = PolygonRegion::from_boxes(kMotion, 0, 1, one);
+  ASSERT_EQ(p->polygon_cells().size(), 1u);
+  EXPECT_EQ(p->polygon_cells().front().shape->area(), intervote::cgal::FT(10));
+  EXPECT_TRUE(p->thin_parts().empty());
+}
 
 TEST(PolygonCases, BoxMinusHexagon) {
   const auto r = poly(kMotion, {"speed", "heading"}, kHexagon, Mode::forbid);
@@ -198,7 +213,7 @@ TEST(PolygonCases, SeamMergeOfPieces) {
   EXPECT_EQ(piece_hulls(as_box->apply(box_region(kMotion, {{0, 3}, {300, 60}}))), piece_hulls(out));
   // Two boxes touching only at a corner across the seam are one piece, as in BoxRegion.
   const std::vector<Box> corner{{{0, 1}, {350, 360}}, {{1, 2}, {0, 10}}};
-  const auto plane = intervote::cgal::Plane(*kMotion, 0, 1);
+  const auto plane = intervote::cgal::Plane(*kMotion, 0, 1);  // exact.hpp's overload
   const RegionPtr p = PolygonRegion::from_boxes(kMotion, plane, corner);
   const RegionPtr b =
       std::make_shared<BoxRegion>(kMotion, intervote::BoxList(corner.begin(), corner.end()));

@@ -65,7 +65,7 @@ TEST(PolygonPieces, ManyPartsJoinAcrossTheSeam) {
     boxes.push_back({{0, 1}, {9.0 * k, 9.0 * k + 4}});
   expected.assign(boxes.begin() + 1, boxes.end());
   expected.push_back(boxes.front());
-  const auto r = PolygonRegion::from_boxes(d, intervote::cgal::Plane(*d, 0, 1), boxes);
+  const auto r = PolygonRegion::from_boxes(d, 0, 1, boxes);
   ASSERT_EQ(r->size(), 40u);
   std::vector<Box> hulls;
   for (const RegionPtr& p : r->pieces())
@@ -73,7 +73,7 @@ TEST(PolygonPieces, ManyPartsJoinAcrossTheSeam) {
   EXPECT_EQ(hulls, expected);
   // [2, 9] joins [350, 2] (at 2) and [9, 13] (at 9): 38 pieces, that one last.
   boxes.push_back({{0, 1}, {2, 9}});
-  const auto joined = PolygonRegion::from_boxes(d, intervote::cgal::Plane(*d, 0, 1), boxes);
+  const auto joined = PolygonRegion::from_boxes(d, 0, 1, boxes);
   const intervote::RegionList pieces = joined->pieces();
   ASSERT_EQ(pieces.size(), 38u);
   EXPECT_EQ(pieces.back()->hull(), (Box{{0, 1}, {350, 13}}));

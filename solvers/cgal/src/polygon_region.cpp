@@ -1,8 +1,9 @@
-#include "intervote/cgal/polygon_region.hpp"
+#include "intervote/cgal/exact.hpp"
 
 #include <algorithm>
 #include <cmath>
 
+#include "intervote/linear/polytope.hpp"
 #include "intervote/restriction/restriction.hpp"
 #include "region_support.hpp"
 #include "thin.hpp"
@@ -67,8 +68,14 @@ void normalise(const Plane& plane, std::vector<PolygonRegion::Thin>& thin) {
 }  // namespace
 
 PolygonRegion::PolygonRegion(std::shared_ptr<const Domain> domain, const Plane& plane,
+                             std::vector<Cell> cells)
+    : PolygonRegion(std::move(domain), plane, std::move(cells), {}) {}
+
+PolygonRegion::PolygonRegion(std::shared_ptr<const Domain> domain, const Plane& plane,
                              std::vector<Cell> cells, std::vector<Thin> thin)
-    : Region(std::move(domain)), plane_(plane), thin_(std::move(thin)) {
+    : Region(std::move(domain)),
+      plane_(std::make_shared<const Plane>(plane)),
+      thin_(std::move(thin)) {
   // Cells over the same box are one polygon set (their interiors are disjoint: join merges
   // shared edges).
   for (Cell& c : cells) {
@@ -81,7 +88,20 @@ PolygonRegion::PolygonRegion(std::shared_ptr<const Domain> domain, const Plane& 
     }
     same->shape = std::make_shared<const PlaneSet>(PlaneSet::join(*same->shape, *c.shape));
   }
-  if (!thin_.empty()) normalise(plane_, thin_);
+  if (!thin_.empty()) normalise(*plane_, thin_);
+}
+
+PolygonRegion::~PolygonRegion() = default;
+
+bool PolygonRegion::empty() const {
+  return cells_.empty() && thin_.empty();
+}
+
+std::shared_ptr<PolygonRegion> PolygonRegion::from_boxes(std::shared_ptr<const Domain> domain,
+                                                         std::size_t first, std::size_t second,
+                                                         std::span<const Box> boxes) {
+  const Plane plane(*domain, first, second);
+  return from_boxes(std::move(domain), plane, boxes);
 }
 
 std::shared_ptr<PolygonRegion> PolygonRegion::from_boxes(std::shared_ptr<const Domain> domain,
@@ -190,7 +210,7 @@ std::shared_ptr<PolygonRegion> PolygonRegion::from_polytopes(
 }
 
 RegionPtr PolygonRegion::make(std::vector<Cell> cells, std::vector<Thin> thin) const {
-  return std::make_shared<PolygonRegion>(domain_ptr(), plane_, std::move(cells), std::move(thin));
+  return std::make_shared<PolygonRegion>(domain_ptr(), *plane_, std::move(cells), std::move(thin));
 }
 
 Box PolygonRegion::hull() const {
@@ -203,10 +223,10 @@ Box PolygonRegion::hull() const {
 }
 
 bool PolygonRegion::contains(const Point& x) const {
-  if (!std::isfinite(x[plane_.first()]) || !std::isfinite(x[plane_.second()])) return false;
-  const Point_2 p = detail::plane_point(plane_, x);
+  if (!std::isfinite(x[plane_->first()]) || !std::isfinite(x[plane_->second()])) return false;
+  const Point_2 p = detail::plane_point(*plane_, x);
   std::vector<Point_2> twins;
-  plane_.twins(p, twins);
+  plane_->twins(p, twins);
   for (const Cell& c : cells_) {
     if (!intervote::contains(domain(), c.rest, x)) continue;
     for (const Point_2& t : twins)
@@ -225,7 +245,7 @@ double PolygonRegion::measure() const {
   for (const Cell& c : cells_) {
     double v = CGAL::to_double(c.shape->area());
     for (std::size_t k = 0; k < domain().size(); ++k)
-      if (k != plane_.first() && k != plane_.second()) v *= width(domain()[k], c.rest[k]);
+      if (k != plane_->first() && k != plane_->second()) v *= width(domain()[k], c.rest[k]);
     m += v;
   }
   return m;
@@ -241,8 +261,8 @@ std::size_t PolygonRegion::size() const {
 Verdict PolygonRegion::classify(const Box& b) const {
   const Domain& d = domain();
   Plane::RectList rs;
-  plane_.rectangles(b, rs);
-  const Box rest = plane_.rest(b);
+  plane_->rectangles(b, rs);
+  const Box rest = plane_->rest(b);
   const detail::PlaneParts box_parts = detail::plane_parts(rs);
   // Degenerate on the plane: segments or points, compared as closed sets.
   const bool flat = box_parts.full.empty();
@@ -253,9 +273,9 @@ Verdict PolygonRegion::classify(const Box& b) const {
   for (const Cell& c : cells_) {
     if (!intervote::intersects(d, rest, c.rest)) continue;
     if (flat) {
-      if (intervote::inside(d, rest, c.rest) && detail::covers(*c.shape, box_parts, plane_))
+      if (intervote::inside(d, rest, c.rest) && detail::covers(*c.shape, box_parts, *plane_))
         return Verdict::inside;
-      meets = meets || detail::touches(box_parts, *c.shape, plane_);
+      meets = meets || detail::touches(box_parts, *c.shape, *plane_);
       continue;
     }
     const Verdict v = detail::classify(rs, *c.shape);
@@ -265,7 +285,7 @@ Verdict PolygonRegion::classify(const Box& b) const {
   if (meets) return Verdict::boundary;
   for (const Thin& t : thin_) {
     if (!intervote::intersects(d, rest, t.rest)) continue;
-    if (detail::touches(box_parts, Seg{t.a, t.b}, plane_)) return Verdict::boundary;
+    if (detail::touches(box_parts, Seg{t.a, t.b}, *plane_)) return Verdict::boundary;
   }
   return Verdict::outside;
 }

@@ -1,6 +1,6 @@
 // The box algebra of polygon regions (keep / forbid a box) and the polygon restrictions' sets.
 
-#include "intervote/cgal/polygon_region.hpp"
+#include "intervote/cgal/exact.hpp"
 #include "region_support.hpp"
 #include "thin.hpp"
 
@@ -71,9 +71,9 @@ void clip_out_across(const Seg& s, const Seg& k, const Plane& plane, std::vector
 RegionPtr PolygonRegion::keep(const Box& k) const {
   const Domain& d = domain();
   Plane::RectList rs;
-  plane_.rectangles(k, rs);
-  const Box krest = plane_.rest(k);
-  const bool whole_plane = rs.size() == 1 && plane_.whole(rs.front());
+  plane_->rectangles(k, rs);
+  const Box krest = plane_->rest(k);
+  const bool whole_plane = rs.size() == 1 && plane_->whole(rs.front());
   const detail::PlaneParts kp = whole_plane ? detail::PlaneParts{} : detail::plane_parts(rs);
   std::vector<Cell> cells;
   std::vector<Thin> thin;
@@ -91,10 +91,10 @@ RegionPtr PolygonRegion::keep(const Box& k) const {
     flat.clear();
     if (!plane_same) {
       reg.reset();
-      if (!kp.full.empty() && near(*c.shape, kp.full, plane_))
-        reg = meet(*c.shape, kp.full, plane_, flat);
+      if (!kp.full.empty() && near(*c.shape, kp.full, *plane_))
+        reg = meet(*c.shape, kp.full, *plane_, flat);
       for (const Seg& f : kp.flat)
-        detail::clip_in(f, *c.shape, plane_, flat);
+        detail::clip_in(f, *c.shape, *plane_, flat);
     }
     for (Box& r : rests) {
       if (reg && !reg->empty()) cells.push_back({reg, r});
@@ -110,9 +110,9 @@ RegionPtr PolygonRegion::keep(const Box& k) const {
     if (whole_plane) {
       flat.push_back(s);
     } else {
-      if (!kp.full.empty()) detail::clip_in(s, kp.full, plane_, flat);
+      if (!kp.full.empty()) detail::clip_in(s, kp.full, *plane_, flat);
       for (const Seg& f : kp.flat)
-        clip_in_across(s, f, plane_, flat);
+        clip_in_across(s, f, *plane_, flat);
     }
     const bool same = flat.size() == 1 && flat.front().a == s.a && flat.front().b == s.b &&
                       rests.size() == 1 && intervote::inside(d, t.rest, krest);
@@ -129,9 +129,9 @@ RegionPtr PolygonRegion::keep(const Box& k) const {
 RegionPtr PolygonRegion::forbid(const Box& r) const {
   const Domain& d = domain();
   Plane::RectList rs;
-  plane_.rectangles(r, rs);
-  const Box rrest = plane_.rest(r);
-  const bool whole_plane = rs.size() == 1 && plane_.whole(rs.front());
+  plane_->rectangles(r, rs);
+  const Box rrest = plane_->rest(r);
+  const bool whole_plane = rs.size() == 1 && plane_->whole(rs.front());
   const detail::PlaneParts rp = whole_plane ? detail::PlaneParts{} : detail::plane_parts(rs);
   std::vector<Cell> cells;
   std::vector<Thin> thin;
@@ -174,19 +174,19 @@ RegionPtr PolygonRegion::forbid(const Box& r) const {
     if (whole_plane) {
       in_parts.push_back(s);
     } else if (!rp.full.empty()) {
-      detail::clip_out(s, rp.full, plane_, out_parts);
-      detail::clip_in(s, rp.full, plane_, in_parts);
+      detail::clip_out(s, rp.full, *plane_, out_parts);
+      detail::clip_in(s, rp.full, *plane_, in_parts);
     } else {
       std::vector<Seg> left{s}, next;
       for (const Seg& f : rp.flat) {
         next.clear();
         for (const Seg& l : left)
-          clip_out_across(l, f, plane_, next);
+          clip_out_across(l, f, *plane_, next);
         left.swap(next);
       }
       out_parts = left;
       for (const Seg& f : rp.flat)
-        clip_in_across(s, f, plane_, in_parts);
+        clip_in_across(s, f, *plane_, in_parts);
     }
     const bool same =
         out_parts.size() == 1 && out_parts.front().a == s.a && out_parts.front().b == s.b;
@@ -212,16 +212,16 @@ RegionPtr PolygonRegion::keep_set(const PlaneSet& f) const {
   std::vector<Thin> thin;
   std::vector<Seg> flat;
   for (const Cell& c : cells_) {
-    if (!near(*c.shape, f, plane_)) continue;
+    if (!near(*c.shape, f, *plane_)) continue;
     flat.clear();
-    ShapePtr reg = meet(*c.shape, f, plane_, flat);
+    ShapePtr reg = meet(*c.shape, f, *plane_, flat);
     if (!reg->empty()) cells.push_back({reg, c.rest});
     for (const Seg& s : flat)
       thin.push_back({s.a, s.b, c.rest});
   }
   for (const Thin& t : thin_) {
     flat.clear();
-    detail::clip_in(Seg{t.a, t.b}, f, plane_, flat);
+    detail::clip_in(Seg{t.a, t.b}, f, *plane_, flat);
     for (const Seg& s : flat)
       thin.push_back({s.a, s.b, t.rest});
   }
@@ -244,7 +244,7 @@ RegionPtr PolygonRegion::forbid_set(const PlaneSet& r) const {
   }
   for (const Thin& t : thin_) {
     flat.clear();
-    detail::clip_out(Seg{t.a, t.b}, r, plane_, flat);
+    detail::clip_out(Seg{t.a, t.b}, r, *plane_, flat);
     changed = changed || !(flat.size() == 1 && flat.front().a == t.a && flat.front().b == t.b);
     for (const Seg& s : flat)
       thin.push_back({s.a, s.b, t.rest});

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "intervote/cgal/polygon_region.hpp"
+#include "intervote/cgal/exact.hpp"
 #include "intervote/region/connected.hpp"
 #include "region_support.hpp"
 #include "thin.hpp"

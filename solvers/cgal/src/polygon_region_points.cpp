@@ -8,7 +8,7 @@
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 
-#include "intervote/cgal/polygon_region.hpp"
+#include "intervote/cgal/exact.hpp"
 #include "intervote/random.hpp"
 #include "region_support.hpp"
 
@@ -261,8 +261,8 @@ std::optional<Point> PolygonRegion::sample(Rng& rng) const {
   constexpr std::size_t npos = static_cast<std::size_t>(-1);
   std::vector<Choice> choices;
   for (std::size_t c = 0; c < cells_.size(); ++c) {
-    const double rw = rest_weight(d, plane_, cells_[c].rest);
-    const std::size_t dim = 2 + rest_dimension(plane_, cells_[c].rest);
+    const double rw = rest_weight(d, *plane_, cells_[c].rest);
+    const std::size_t dim = 2 + rest_dimension(*plane_, cells_[c].rest);
     for (std::size_t k = 0; k < cells_[c].shape->polygons().size(); ++k) {
       const Polygon_with_holes_2& p = cells_[c].shape->polygons()[k];
       FT area = p.outer_boundary().area();
@@ -276,8 +276,8 @@ std::optional<Point> PolygonRegion::sample(Rng& rng) const {
     const auto a = to_double(th.a), b = to_double(th.b);
     const bool point = th.a == th.b;
     const double len = point ? 1.0 : std::hypot(b[0] - a[0], b[1] - a[1]);
-    choices.push_back({npos, t, (point ? 0 : 1) + rest_dimension(plane_, th.rest),
-                       len * rest_weight(d, plane_, th.rest)});
+    choices.push_back({npos, t, (point ? 0 : 1) + rest_dimension(*plane_, th.rest),
+                       len * rest_weight(d, *plane_, th.rest)});
   }
   std::size_t top = 0;
   for (const Choice& c : choices)
@@ -290,14 +290,14 @@ std::optional<Point> PolygonRegion::sample(Rng& rng) const {
   }
   const Choice& chosen = choices[pick(rng, w, total)];
   Point p(d.size(), 0.0);
-  const std::size_t i = plane_.first(), j = plane_.second();
+  const std::size_t i = plane_->first(), j = plane_->second();
   if (chosen.cell == npos) {
     const Thin& th = thin_[chosen.index];
     const auto a = to_double(th.a), b = to_double(th.b);
     const double u = rng.uniform();
     p[i] = th.a.x() == th.b.x() ? a[0] : a[0] + u * (b[0] - a[0]);
     p[j] = th.a.y() == th.b.y() ? a[1] : a[1] + u * (b[1] - a[1]);
-    draw_rest(d, plane_, th.rest, rng, p);
+    draw_rest(d, *plane_, th.rest, rng, p);
     // A slanted segment holds few double points: rounding may put p off it.
     return contains(p) ? std::optional<Point>(p) : nearest(p);
   }
@@ -322,15 +322,15 @@ std::optional<Point> PolygonRegion::sample(Rng& rng) const {
     }
     p[i] = t.a[0] + r1 * (t.b[0] - t.a[0]) + r2 * (t.c[0] - t.a[0]);
     p[j] = t.a[1] + r1 * (t.b[1] - t.a[1]) + r2 * (t.c[1] - t.a[1]);
-    inside = plane_in(plane_, poly, p[i], p[j]);
+    inside = plane_in(*plane_, poly, p[i], p[j]);
   }
   if (!inside) {
     p[i] = (t.a[0] + t.b[0] + t.c[0]) / 3;
     p[j] = (t.a[1] + t.b[1] + t.c[1]) / 3;
   }
-  p[i] = wrap(plane_.x(), p[i]);
-  p[j] = wrap(plane_.y(), p[j]);
-  draw_rest(d, plane_, cell.rest, rng, p);
+  p[i] = wrap(plane_->x(), p[i]);
+  p[j] = wrap(plane_->y(), p[j]);
+  draw_rest(d, *plane_, cell.rest, rng, p);
   if (!inside && !contains(p)) return nearest(p);
   return p;
 }
@@ -338,14 +338,14 @@ std::optional<Point> PolygonRegion::sample(Rng& rng) const {
 std::optional<Point> PolygonRegion::nearest(const Point& x) const {
   if (empty()) return std::nullopt;
   const Domain& d = domain();
-  const std::size_t i = plane_.first(), j = plane_.second();
-  const double tx = wrap(plane_.x(), x[i]), ty = wrap(plane_.y(), x[j]);
+  const std::size_t i = plane_->first(), j = plane_->second();
+  const double tx = wrap(plane_->x(), x[i]), ty = wrap(plane_->y(), x[j]);
   std::optional<Point> best;
   double best_d = 0;
   // Only points the region holds: a point rounded off a sliver or a slanted segment is not one.
   auto offer = [&](Point p) {
-    p[i] = wrap(plane_.x(), p[i]);
-    p[j] = wrap(plane_.y(), p[j]);
+    p[i] = wrap(plane_->x(), p[i]);
+    p[j] = wrap(plane_->y(), p[j]);
     if (!contains(p)) return;
     const double dist = normalized_distance(d, p, x);
     if (!best || dist < best_d) {
@@ -355,7 +355,7 @@ std::optional<Point> PolygonRegion::nearest(const Point& x) const {
   };
   for (const Cell& c : cells_) {
     PlaneNearest q;
-    nearest_in(plane_, *c.shape, tx, ty, q);
+    nearest_in(*plane_, *c.shape, tx, ty, q);
     if (!q.found) continue;
     Point p = intervote::nearest(d, c.rest, x);
     p[i] = q.x;
@@ -364,9 +364,9 @@ std::optional<Point> PolygonRegion::nearest(const Point& x) const {
   }
   for (const Thin& t : thin_) {
     Point p = intervote::nearest(d, t.rest, x);
-    const double wx = plane_.x().width(), wy = plane_.y().width();
+    const double wx = plane_->x().width(), wy = plane_->y().width();
     double bx = 0, by = 0, bd = std::numeric_limits<double>::infinity();
-    const int kx = plane_.x().circular ? 1 : 0, ky = plane_.y().circular ? 1 : 0;
+    const int kx = plane_->x().circular ? 1 : 0, ky = plane_->y().circular ? 1 : 0;
     for (int a = -kx; a <= kx; ++a)
       for (int b = -ky; b <= ky; ++b) {
         const double cx = tx + a * wx, cy = ty + b * wy;

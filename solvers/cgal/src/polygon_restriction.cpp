@@ -7,7 +7,7 @@
 #include <CGAL/Polygon_2_algorithms.h>
 
 #include "convex_parts.hpp"
-#include "intervote/cgal/polygon_region.hpp"
+#include "intervote/cgal/exact.hpp"
 #include "intervote/error.hpp"
 #include "intervote/linear/polytope_region.hpp"
 #include "intervote/region/box_region.hpp"
@@ -188,21 +188,29 @@ std::unique_ptr<Polygon_set_2> shape_set(const PolygonRestriction::Ring& outer,
 
 }  // namespace
 
+// The polygon set as given, behind a name the header can declare without CGAL.
+struct PolygonRestriction::Raw {
+  std::unique_ptr<Polygon_set_2> set;
+};
+
 PolygonRestriction::PolygonRestriction(std::shared_ptr<const Domain> domain,
                                        const std::array<std::string, 2>& over, const Ring& outer,
                                        const std::vector<Ring>& holes, Mode mode,
                                        const std::string& field)
-    : domain_(std::move(domain)), plane_(plane_of(*domain_, over, field)), mode_(mode) {
+    : domain_(std::move(domain)),
+      plane_(std::make_shared<const Plane>(plane_of(*domain_, over, field))),
+      mode_(mode) {
   const bool swap = domain_->index(over[0], field) > domain_->index(over[1], field);
-  init(shape_set(outer, holes, plane_, swap, field), field);
+  init(std::make_shared<const Raw>(Raw{shape_set(outer, holes, *plane_, swap, field)}), field);
   if (holes.empty()) {
     // The checked ring, counter-clockwise in the plane's order: its vertices are the doubles
     // given, so converting them back is exact.
-    const Polygon_2 r = ring(outer, plane_, swap, member(field, "points"));
+    const Polygon_2 r = ring(outer, *plane_, swap, member(field, "points"));
     std::vector<std::array<double, 2>> ccw;
     for (auto v = r.vertices_begin(); v != r.vertices_end(); ++v)
       ccw.push_back({CGAL::to_double(v->x()), CGAL::to_double(v->y())});
-    convex_ = detail::convex_parts(*domain_, plane_, ccw);
+    if (auto parts = detail::convex_parts(*domain_, *plane_, ccw))
+      convex_ = std::make_shared<const std::vector<linear::Polytope>>(std::move(*parts));
   }
 }
 
@@ -210,27 +218,29 @@ PolygonRestriction::PolygonRestriction(std::shared_ptr<const Domain> domain,
                                        const std::array<std::string, 2>& over,
                                        const std::vector<Shape>& shapes, Mode mode,
                                        const std::string& field)
-    : domain_(std::move(domain)), plane_(plane_of(*domain_, over, field)), mode_(mode) {
+    : domain_(std::move(domain)),
+      plane_(std::make_shared<const Plane>(plane_of(*domain_, over, field))),
+      mode_(mode) {
   if (shapes.empty()) throw InputError(field, "has no polygon");
   const bool swap = domain_->index(over[0], field) > domain_->index(over[1], field);
   auto raw = std::make_unique<Polygon_set_2>();
   for (std::size_t k = 0; k < shapes.size(); ++k)
-    raw->join(*shape_set(shapes[k].outer, shapes[k].holes, plane_, swap, element(field, k)));
-  init(std::move(raw), element(field, 0));
+    raw->join(*shape_set(shapes[k].outer, shapes[k].holes, *plane_, swap, element(field, k)));
+  init(std::make_shared<const Raw>(Raw{std::move(raw)}), element(field, 0));
 }
 
-void PolygonRestriction::init(std::unique_ptr<Polygon_set_2> raw, const std::string& field) {
-  check_periods(plane_, *raw, member(field, "points"));  // its errors now, not at first use
+void PolygonRestriction::init(std::shared_ptr<const Raw> raw, const std::string& field) {
+  check_periods(*plane_, *raw->set, member(field, "points"));  // its errors now, not at first use
   raw_ = std::move(raw);
   field_ = member(field, "points");
 }
 
 const PlaneSet& PolygonRestriction::band() const {
   std::call_once(built_, [this] {
-    band_ = std::make_shared<const PlaneSet>(on_band(plane_, *raw_, field_));
-    extended_ = plane_.neighbours().empty()
+    band_ = std::make_shared<const PlaneSet>(on_band(*plane_, *raw_->set, field_));
+    extended_ = plane_->neighbours().empty()
                     ? band_
-                    : std::make_shared<const PlaneSet>(extended(plane_, *band_));
+                    : std::make_shared<const PlaneSet>(extended(*plane_, *band_));
   });
   return *band_;
 }
@@ -259,7 +269,7 @@ RegionPtr PolygonRestriction::apply(const RegionPtr& region) const {
   }
   if (polytopes) {
     // Convex polytopes over this plane are exact polygon sets too.
-    if (const auto p = PolygonRegion::from_polytopes(domain_, plane_, polytopes->parts()))
+    if (const auto p = PolygonRegion::from_polytopes(domain_, *plane_, polytopes->parts()))
       return mode_ == Mode::keep ? p->keep_set(band()) : p->forbid_set(band());
   }
   if (const BoxList* boxes = region->as_boxes()) {
@@ -269,7 +279,7 @@ RegionPtr PolygonRestriction::apply(const RegionPtr& region) const {
     Plane::RectList rs;
     for (const Box& b : *boxes) {
       rs.clear();
-      plane_.rectangles(b, rs);
+      plane_->rectangles(b, rs);
       for (const Plane::Rect& r : rs) {
         if (r.degenerate()) {
           flat = true;
@@ -285,27 +295,27 @@ RegionPtr PolygonRestriction::apply(const RegionPtr& region) const {
       if (mode_ == Mode::forbid && all_inside)
         return std::make_shared<BoxRegion>(domain_, BoxList{});
       if (mode_ == Mode::keep && all_inside) return region;
-      if (mode_ == Mode::keep && all_outside && apart(*boxes, plane_, band()))
+      if (mode_ == Mode::keep && all_outside && apart(*boxes, *plane_, band()))
         return std::make_shared<BoxRegion>(domain_, BoxList{});
     }
-    const auto polygons = PolygonRegion::from_boxes(domain_, plane_, as_span(*boxes));
+    const auto polygons = PolygonRegion::from_boxes(domain_, *plane_, as_span(*boxes));
     return mode_ == Mode::keep ? polygons->keep_set(band()) : polygons->forbid_set(band());
   }
   if (const auto* p = dynamic_cast<const PolygonRegion*>(region.get()))
-    if (p->plane().first() == plane_.first() && p->plane().second() == plane_.second())
+    if (p->plane().first() == plane_->first() && p->plane().second() == plane_->second())
       return mode_ == Mode::keep ? p->keep_set(band()) : p->forbid_set(band());
   return region->constrain(shared_from_this());
 }
 
 bool PolygonRestriction::admits(const Point& x) const {
-  const CGAL::Oriented_side s = extended_set().side(detail::plane_point(plane_, x));
+  const CGAL::Oriented_side s = extended_set().side(detail::plane_point(*plane_, x));
   // keep: x ∈ F (closed); forbid: x outside the interior of R.
   return mode_ == Mode::keep ? s != CGAL::ON_NEGATIVE_SIDE : s != CGAL::ON_POSITIVE_SIDE;
 }
 
 Verdict PolygonRestriction::classify(const Box& b) const {
   Plane::RectList rs;
-  plane_.rectangles(b, rs);
+  plane_->rectangles(b, rs);
   const detail::PlaneParts parts = detail::plane_parts(rs);
   const bool keep = mode_ == Mode::keep;
   if (!parts.full.empty()) {
@@ -321,10 +331,10 @@ Verdict PolygonRestriction::classify(const Box& b) const {
   for (const detail::Seg& s : parts.flat) {
     if (keep) {
       pieces.clear();
-      detail::clip_out(s, band(), plane_, pieces);
+      detail::clip_out(s, band(), *plane_, pieces);
       all_in = all_in && pieces.empty();
       pieces.clear();
-      detail::clip_in(s, band(), plane_, pieces);
+      detail::clip_in(s, band(), *plane_, pieces);
       none_in = none_in && pieces.empty();
     } else {
       const detail::InteriorMeet m = detail::interior_meet(s, extended_set());
@@ -338,9 +348,9 @@ Verdict PolygonRestriction::classify(const Box& b) const {
 
 double PolygonRestriction::clearance(const Domain&, const Point& x) const {
   if (!admits(x)) return 0.0;
-  const Component &cx = plane_.x(), &cy = plane_.y();
-  const double px = CGAL::to_double(detail::plane_point(plane_, x).x());
-  const double py = CGAL::to_double(detail::plane_point(plane_, x).y());
+  const Component &cx = plane_->x(), &cy = plane_->y();
+  const double px = CGAL::to_double(detail::plane_point(*plane_, x).x());
+  const double py = CGAL::to_double(detail::plane_point(*plane_, x).y());
   const double wx = cx.width(), wy = cy.width();
   // The extended set reaches half a period past the band on each side, so the nearest point
   // is found in the right copy. Its outer ends (the band's edge one period away) are cuts, not

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "intervote/cgal/polygon_region.hpp"
+#include "intervote/cgal/exact.hpp"
 #include "intervote/restriction/restriction.hpp"
 #include "thin.hpp"
 

@@ -4,6 +4,12 @@
 // Boolean operations on polygon sets construct intersection points, and only exact constructions
 // give correct Booleans (CGAL's maintainers document wrong results with Epick).
 
+// CGAL's compile options (CGAL::CGAL's) must be the library's, or the types below differ from
+// the ones it was built with.
+#ifndef INTERVOTE_CGAL_EXACT
+#error "the exact polygon types need CGAL's compile options: link intervote::cgal_exact"
+#endif
+
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_set_2.h>

@@ -6,12 +6,18 @@
 #include <span>
 #include <vector>
 
-#include "intervote/cgal/plane.hpp"
-#include "intervote/cgal/plane_set.hpp"
-#include "intervote/linear/polytope.hpp"
 #include "intervote/region/region.hpp"
 
+namespace intervote::linear {
+struct Polytope;
+}
+
 namespace intervote::cgal {
+
+// The exact types are declared only: their definitions hold CGAL's types, and a translation
+// unit that wants them includes intervote/cgal/exact.hpp. This header compiles without CGAL.
+class Plane;
+class PlaneSet;
 
 // A closed set that polygon restrictions make of alternatives: a union of cells, each an exact
 // polygon set over two components (the plane) times a box over the other components, plus the
@@ -30,17 +36,21 @@ class PolygonRegion final : public Region {
     std::shared_ptr<const PlaneSet> shape;
     Box rest;
   };
-  // A closed segment [a, b] of the plane (a point when a == b) times a box.
-  struct Thin {
-    Point_2 a, b;
-    Box rest;
-  };
+  // A closed segment of the plane (a point) times a box; defined in exact.hpp (CGAL points).
+  struct Thin;
 
+  PolygonRegion(std::shared_ptr<const Domain> domain, const Plane& plane, std::vector<Cell> cells);
   PolygonRegion(std::shared_ptr<const Domain> domain, const Plane& plane, std::vector<Cell> cells,
-                std::vector<Thin> thin = {});
+                std::vector<Thin> thin);
+  ~PolygonRegion() override;
   // The exact union of boxes (each box a rectangle, cut at the seams), on the given plane.
   static std::shared_ptr<PolygonRegion> from_boxes(std::shared_ptr<const Domain> domain,
                                                    const Plane& plane, std::span<const Box> boxes);
+  // The same on the plane of components first < second, without naming an exact type (throws
+  // Error unless first < second < domain size).
+  static std::shared_ptr<PolygonRegion> from_boxes(std::shared_ptr<const Domain> domain,
+                                                   std::size_t first, std::size_t second,
+                                                   std::span<const Box> boxes);
 
   // The exact union of convex polytopes (intervote::linear's parts) whose facets use only the
   // plane's components; nullptr when one uses another.
@@ -48,7 +58,8 @@ class PolygonRegion final : public Region {
                                                        const Plane& plane,
                                                        std::span<const linear::Polytope> parts);
 
-  const Plane& plane() const { return plane_; }
+  // The exact parts (their types complete in exact.hpp).
+  const Plane& plane() const { return *plane_; }
   const std::vector<Cell>& polygon_cells() const { return cells_; }
   const std::vector<Thin>& thin_parts() const { return thin_; }
 
@@ -58,7 +69,7 @@ class PolygonRegion final : public Region {
   RegionPtr forbid_set(const PlaneSet& r) const;
 
   std::string_view kind() const override { return "polygon"; }
-  bool empty() const override { return cells_.empty() && thin_.empty(); }
+  bool empty() const override;
   Box hull() const override;
   bool contains(const Point& x) const override;
   double measure() const override;
@@ -76,7 +87,7 @@ class PolygonRegion final : public Region {
  private:
   RegionPtr make(std::vector<Cell> cells, std::vector<Thin> thin) const;
 
-  Plane plane_;
+  std::shared_ptr<const Plane> plane_;
   std::vector<Cell> cells_;
   std::vector<Thin> thin_;
   // The exact hull is computed once, when first asked (pieces are sorted by it, then summarised).

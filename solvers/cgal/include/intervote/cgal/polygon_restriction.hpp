@@ -7,13 +7,18 @@
 #include <string>
 #include <vector>
 
-#include "intervote/cgal/plane.hpp"
-#include "intervote/cgal/plane_set.hpp"
-#include "intervote/linear/polytope.hpp"
 #include "intervote/restriction/distances.hpp"
 #include "intervote/restriction/restriction.hpp"
 
+namespace intervote::linear {
+struct Polytope;
+}
+
 namespace intervote::cgal {
+
+// Declared only, as in polygon_region.hpp: intervote/cgal/exact.hpp completes them (CGAL).
+class Plane;
+class PlaneSet;
 
 // Keep a polygon (F = the polygon) or forbid one (R = the polygon) over two named components;
 // the other components are unrestricted. The polygon is simple, optionally with holes (its set
@@ -55,13 +60,13 @@ class PolygonRestriction final : public Restriction, public Distances {
                      const std::string& field = "polygon");
 
   Mode mode() const { return mode_; }
-  const Plane& plane() const { return plane_; }
+  // The exact parts (their types complete in exact.hpp).
+  const Plane& plane() const { return *plane_; }
   // The polygon on the band of the plane (cut at the seams): F for keep, R for forbid.
   const PlaneSet& set() const { return band(); }
-  // The polygon as convex polytopes on the band, when it goes the linear route (else nullptr).
-  const std::vector<linear::Polytope>* convex_parts() const {
-    return convex_ ? &*convex_ : nullptr;
-  }
+  // The polygon as convex polytopes on the band, when it goes the linear route (else nullptr;
+  // intervote/linear/polytope.hpp completes the type).
+  const std::vector<linear::Polytope>* convex_parts() const { return convex_.get(); }
 
   std::string_view kind() const override { return "polygon"; }
   RegionPtr apply(const RegionPtr& region) const override;
@@ -75,19 +80,22 @@ class PolygonRestriction final : public Restriction, public Distances {
   double violation(const Domain& d, const Point& x) const override;
 
  private:
+  // Held by pointer so that this header needs no CGAL (nor Eigen) definition.
   std::shared_ptr<const Domain> domain_;
-  Plane plane_;
+  std::shared_ptr<const Plane> plane_;
   Mode mode_;
-  std::optional<std::vector<linear::Polytope>> convex_;
-  // The polygon set as given (checked), the band set and its copies one period away (a point
-  // on a seam sees both sides of it). The band sets are built on first use: most of a
-  // restriction's cost, never needed by a polygon that goes the linear route on box regions.
-  std::shared_ptr<const Polygon_set_2> raw_;
+  std::shared_ptr<const std::vector<linear::Polytope>> convex_;  // null: not the linear route
+  // The polygon set as given (checked; Raw wraps its CGAL type, in the source), the band set and
+  // its copies one period away (a point on a seam sees both sides of it). The band sets are
+  // built on first use: most of a restriction's cost, never needed by a polygon that goes the
+  // linear route on box regions.
+  struct Raw;
+  std::shared_ptr<const Raw> raw_;
   std::string field_;
   mutable std::once_flag built_;
   mutable std::shared_ptr<const PlaneSet> band_, extended_;
 
-  void init(std::unique_ptr<Polygon_set_2> raw, const std::string& field);
+  void init(std::shared_ptr<const Raw> raw, const std::string& field);
   const PlaneSet& band() const;
   const PlaneSet& extended_set() const;
 };
