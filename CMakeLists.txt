@@ -123,39 +123,5 @@ endif()
 # The API reference (Doxygen): the `docs` target.
 include(cmake/docs.cmake)
 
-# Package: find_package(intervote CONFIG [COMPONENTS io builtins cgal nlopt sim experiment])
-# gives intervote::core and the components built.
-include(CMakePackageConfigHelpers)
-install(DIRECTORY include/intervote DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})  # the core's headers
-install(DIRECTORY ${PROJECT_BINARY_DIR}/include/intervote DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT intervoteTargets NAMESPACE intervote::
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/intervote)
-# The package's dependencies, only those of the libraries built: a core-only package names
-# neither nlohmann_json nor SQLite.
-set(INTERVOTE_PACKAGE_DEPENDENCIES "find_dependency(Boost 1.74)")
-if(INTERVOTE_BUILD_IO)
-  string(APPEND INTERVOTE_PACKAGE_DEPENDENCIES "\nfind_dependency(nlohmann_json 3.10)")
-endif()
-if(INTERVOTE_WITH_CGAL)
-  string(APPEND INTERVOTE_PACKAGE_DEPENDENCIES "\nfind_dependency(CGAL)")
-endif()
-if(INTERVOTE_WITH_LINEAR)
-  string(APPEND INTERVOTE_PACKAGE_DEPENDENCIES "\nfind_dependency(Eigen3 3.3 NO_MODULE)")
-  if(NOT INTERVOTE_WITH_CGAL)
-    string(APPEND INTERVOTE_PACKAGE_DEPENDENCIES "\nfind_dependency(CGAL)")
-  endif()
-endif()
-if(INTERVOTE_WITH_NLOPT)
-  string(APPEND INTERVOTE_PACKAGE_DEPENDENCIES "\nfind_dependency(NLopt)")
-endif()
-if(INTERVOTE_BUILD_EXPERIMENT)
-  string(APPEND INTERVOTE_PACKAGE_DEPENDENCIES "\nfind_dependency(SQLite3)")
-endif()
-configure_package_config_file(cmake/intervoteConfig.cmake.in
-                              ${PROJECT_BINARY_DIR}/intervoteConfig.cmake
-                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/intervote)
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/intervoteConfigVersion.cmake
-                                 COMPATIBILITY SameMinorVersion)
-install(FILES ${PROJECT_BINARY_DIR}/intervoteConfig.cmake
-              ${PROJECT_BINARY_DIR}/intervoteConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/intervote)
+# The package: find_package(intervote CONFIG [COMPONENTS ...]), a component per library.
+include(cmake/package.cmake)

@@ -28,7 +28,7 @@ target_compile_features(intervote_builtins PUBLIC cxx_std_20)
 target_link_libraries(intervote_builtins PUBLIC intervote::io
                       PRIVATE ${INTERVOTE_BUILTIN_LIBRARIES} $<BUILD_INTERFACE:intervote_warnings>)
 
-install(TARGETS intervote_builtins EXPORT intervoteTargets
+install(TARGETS intervote_builtins EXPORT intervote_builtinsTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES include/intervote/builtins.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/intervote)

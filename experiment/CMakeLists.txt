@@ -26,7 +26,7 @@ target_compile_features(intervote_experiment PUBLIC cxx_std_20)
 target_link_libraries(intervote_experiment PUBLIC intervote::core intervote::sim
                       PRIVATE SQLite::SQLite3 $<BUILD_INTERFACE:intervote_warnings>)
 
-install(TARGETS intervote_experiment EXPORT intervoteTargets
+install(TARGETS intervote_experiment EXPORT intervote_experimentTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/intervote/experiment DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/intervote)

@@ -19,7 +19,7 @@ target_compile_features(intervote_io PUBLIC cxx_std_20)
 target_link_libraries(intervote_io PUBLIC intervote::core nlohmann_json::nlohmann_json
                       PRIVATE $<BUILD_INTERFACE:intervote_warnings>)
 
-install(TARGETS intervote_io EXPORT intervoteTargets
+install(TARGETS intervote_io EXPORT intervote_ioTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/intervote/io DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/intervote)

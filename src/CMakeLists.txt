@@ -60,6 +60,6 @@ target_compile_features(intervote_core PUBLIC cxx_std_20)
 target_link_libraries(intervote_core PUBLIC Boost::headers
                       PRIVATE $<BUILD_INTERFACE:intervote_warnings>)
 
-install(TARGETS intervote_core EXPORT intervoteTargets
+install(TARGETS intervote_core EXPORT intervote_coreTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -48,7 +48,7 @@ if(NOT INTERVOTE_CGAL_HAS_THREADS)
   message(FATAL_ERROR "intervote::cgal needs CGAL built with thread support (CGAL_HAS_THREADS)")
 endif()
 
-install(TARGETS intervote_cgal intervote_cgal_exact EXPORT intervoteTargets
+install(TARGETS intervote_cgal intervote_cgal_exact EXPORT intervote_cgalTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/intervote/cgal DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/intervote)

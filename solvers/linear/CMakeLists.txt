@@ -18,11 +18,14 @@ set_target_properties(intervote_linear PROPERTIES EXPORT_NAME linear OUTPUT_NAME
 target_include_directories(intervote_linear PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# CGAL stays inside the library's sources: the headers expose Eigen and the core only.
+# CGAL stays inside the library's sources: the headers expose Eigen and the core only. CGAL is
+# headers here, so an installed intervote::linear needs its numbers' libraries (GMP), not the
+# CGAL package: a consumer of the linear component finds Eigen alone.
 target_link_libraries(intervote_linear PUBLIC intervote::core intervote::io Eigen3::Eigen
-                      PRIVATE CGAL::CGAL gmpxx gmp $<BUILD_INTERFACE:intervote_warnings>)
+                      PRIVATE $<BUILD_INTERFACE:CGAL::CGAL> gmpxx gmp
+                              $<BUILD_INTERFACE:intervote_warnings>)
 
-install(TARGETS intervote_linear EXPORT intervoteTargets
+install(TARGETS intervote_linear EXPORT intervote_linearTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/intervote/linear DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/intervote)

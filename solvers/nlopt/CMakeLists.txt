@@ -39,7 +39,7 @@ target_link_libraries(intervote_nlopt
   PRIVATE ${INTERVOTE_NLOPT_TARGET} Boost::headers
           $<BUILD_INTERFACE:intervote_warnings>)
 
-install(TARGETS intervote_nlopt EXPORT intervoteTargets
+install(TARGETS intervote_nlopt EXPORT intervote_nloptTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/intervote/nlopt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/intervote)
