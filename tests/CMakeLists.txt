@@ -41,11 +41,21 @@ if(TARGET intervote_nlopt)
 endif()
 
 # find_package(intervote) from an installed tree, in a project of its own (tests/consumer): this
-# build installed; then, in uninstrumented builds, a core-only configure of the project installed
-# (no nlohmann_json, no SQLite in its package files). Each consumer build compiles and runs
-# tests/consumer/main.cpp (tests/consumer/run_consumer.cmake).
+# build installed, each of its components asked for alone with the packages it does not need
+# disabled; then, in uninstrumented builds, a core-only configure of the project installed (no
+# nlohmann_json, no SQLite in its package files). See tests/consumer/run_consumer.cmake.
+set(INTERVOTE_TEST_COMPONENTS core)
+foreach(component io linear cgal nlopt builtins sim experiment)
+  if(TARGET intervote_${component})
+    string(APPEND INTERVOTE_TEST_COMPONENTS ",${component}")
+  endif()
+endforeach()
+if(TARGET intervote)
+  string(APPEND INTERVOTE_TEST_COMPONENTS ",cli")
+endif()
 add_test(NAME package_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DCOMPONENTS=${INTERVOTE_TEST_COMPONENTS} -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
                  -DPROJECT_DIR=${PROJECT_SOURCE_DIR}
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/tests/consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer

@@ -1,28 +1,50 @@
-# A project of its own that uses an installed intervote, as a user's would.
-# EXPECT_CORE_ONLY: the package was configured with the core alone, so it must define no other
-# library and must not have looked for nlohmann_json or SQLite; otherwise it has intervote::io
-# too, and the consumer also reads a scenario.
+# A project of its own that uses an installed intervote, as a user's would (run_consumer.cmake
+# drives it). INTERVOTE_COMPONENTS: the components the installation holds (by commas); each is asked for
+# alone in a directory of its own (component/), with the optional packages it does not need
+# disabled. Then the package as a whole: no COMPONENTS gives every component, and unknown or
+# unbuilt components, or a missing dependency, fail with a message naming them.
 cmake_minimum_required(VERSION 3.25)
 project(intervote_consumer LANGUAGES CXX)
 
-option(EXPECT_CORE_ONLY "The installed intervote holds the core alone" OFF)
+set(INTERVOTE_COMPONENTS "" CACHE STRING "The components of the installed intervote, by commas")
+string(REPLACE "," ";" INTERVOTE_COMPONENTS "${INTERVOTE_COMPONENTS}")
+if(NOT INTERVOTE_COMPONENTS)
+  message(FATAL_ERROR "INTERVOTE_COMPONENTS is empty")
+endif()
+foreach(component ${INTERVOTE_COMPONENTS})
+  set(INTERVOTE_COMPONENT ${component})
+  add_subdirectory(component component-${component})
+endforeach()
+# No COMPONENTS: everything this installation holds (a directory of its own again).
+add_subdirectory(all)
 
-add_executable(consumer main.cpp)
-if(EXPECT_CORE_ONLY)
-  find_package(intervote CONFIG REQUIRED COMPONENTS core)
-  foreach(target intervote::io intervote::builtins intervote::cgal intervote::linear intervote::nlopt
-                 intervote::sim
-                 intervote::experiment nlohmann_json::nlohmann_json SQLite::SQLite3)
-    if(TARGET ${target})
-      message(FATAL_ERROR "a core-only intervote package defines ${target}")
-    endif()
-  endforeach()
-  if(DEFINED nlohmann_json_DIR OR DEFINED SQLite3_INCLUDE_DIR)
-    message(FATAL_ERROR "a core-only intervote package looked for nlohmann_json or SQLite")
+# find_package(intervote ...) in a variable scope of its own, without REQUIRED: sets found and
+# message in the caller.
+function(try_find found message)
+  find_package(intervote CONFIG QUIET ${ARGN})
+  set(${found} ${intervote_FOUND} PARENT_SCOPE)
+  set(${message} "${intervote_NOT_FOUND_MESSAGE}" PARENT_SCOPE)
+endfunction()
+function(expect_failure pattern)
+  try_find(found message ${ARGN})
+  string(REPLACE ";" " " call "find_package(intervote ${ARGN})")
+  if(found OR NOT message MATCHES "${pattern}")
+    message(FATAL_ERROR "${call}: expected a failure matching '${pattern}', got found='${found}', "
+                        "message '${message}'")
   endif()
-  target_link_libraries(consumer PRIVATE intervote::core)
-else()
-  find_package(intervote CONFIG REQUIRED COMPONENTS core io)
-  target_link_libraries(consumer PRIVATE intervote::core intervote::io)
-  target_compile_definitions(consumer PRIVATE INTERVOTE_CONSUMER_IO)
+  message(STATUS "${call} fails as expected: ${message}")
+endfunction()
+expect_failure("unknown component 'nosuch'" COMPONENTS core nosuch)
+if(NOT io IN_LIST INTERVOTE_COMPONENTS)
+  expect_failure("component 'io' was not built" COMPONENTS io)
+endif()
+if(cgal IN_LIST INTERVOTE_COMPONENTS)
+  set(CMAKE_DISABLE_FIND_PACKAGE_CGAL ON)
+  expect_failure("dependency CGAL could not be found" COMPONENTS cgal)
+  unset(CMAKE_DISABLE_FIND_PACKAGE_CGAL)
+endif()
+# An optional component that is not there is only not found.
+try_find(found message COMPONENTS core OPTIONAL_COMPONENTS nosuch)
+if(NOT found)
+  message(FATAL_ERROR "an unknown optional component failed the package: ${message}")
 endif()

@@ -1,12 +1,14 @@
 # The package_consumer test (tests/CMakeLists.txt):
-#   1. installs the build tree into a scratch prefix, then configures, builds and runs the
-#      consumer project against it with find_package(intervote CONFIG REQUIRED COMPONENTS io);
+#   1. installs the build tree into a scratch prefix, then configures the consumer project
+#      against it: each component the build has (COMPONENTS, comma-separated) asked for alone
+#      with the optional packages it does not need disabled, then the package without
+#      COMPONENTS and its failures (CMakeLists.txt); builds the consumers and runs them;
 #   2. configures the project with the core alone (no io, solvers, sim, experiment, program,
 #      tests or benchmarks) into a scratch build, checks that the configure looked for neither
 #      nlohmann_json nor SQLite, builds and installs it, checks that the installed package files
-#      name neither, and builds and runs the consumer against it (EXPECT_CORE_ONLY).
-# The core-only build is unoptimised and uninstrumented: it checks packaging, not speed (about
-# 25 s on two cores).
+#      name neither, and builds and runs the core's consumer against it.
+# The consumers and the core-only build are unoptimised: they check packaging, not speed (the
+# core-only build about 25 s on two cores).
 file(REMOVE_RECURSE ${WORK_DIR})
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
@@ -21,15 +23,32 @@ if(CXX_COMPILER_LAUNCHER)
 endif()
 
 # 1. This build, installed.
+# The consumer programs of a build of the consumer project, each run.
+function(run_consumers build)
+  file(GLOB programs ${build}/component-*/consumer_*)
+  if(NOT programs)
+    message(FATAL_ERROR "no consumer program in ${build}")
+  endif()
+  foreach(program ${programs})
+    run(${program})
+  endforeach()
+endfunction()
+
 set(prefix ${WORK_DIR}/prefix)
+string(REPLACE "," ";" components "${COMPONENTS}")
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+foreach(c ${components})
+  if(NOT EXISTS ${prefix}/${LIBDIR}/cmake/intervote/intervote-${c}-targets.cmake)
+    message(FATAL_ERROR "the install has no targets file of its own for component ${c}")
+  endif()
+endforeach()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -G ${GENERATOR}
-    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
-    ${launcher}
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
+    ${launcher} -DINTERVOTE_COMPONENTS=${COMPONENTS}
     # The same instrumentation as the library (the asan preset).
     "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${LINK_FLAGS}")
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
-run(${WORK_DIR}/build/consumer)
+run_consumers(${WORK_DIR}/build)
 
 # 2. The core alone. Its build is plain whatever this build's instrumentation, so it runs once,
 # in the uninstrumented suites (release, debug), not again under the sanitizers.
@@ -77,6 +96,6 @@ foreach(dir io sim experiment cgal nlopt)
 endforeach()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/core-consumer -G ${GENERATOR}
     -DCMAKE_PREFIX_PATH=${core_prefix} -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
-    ${launcher} -DEXPECT_CORE_ONLY=ON)
+    ${launcher} -DINTERVOTE_COMPONENTS=core)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/core-consumer)
-run(${WORK_DIR}/core-consumer/consumer)
+run_consumers(${WORK_DIR}/core-consumer)

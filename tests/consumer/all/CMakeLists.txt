@@ -1,0 +1,11 @@
+# find_package(intervote) without COMPONENTS: every component of the installation.
+find_package(intervote CONFIG REQUIRED)
+foreach(k ${INTERVOTE_COMPONENTS})
+  set(target intervote::${k})
+  if(k STREQUAL "cli")
+    set(target intervote::intervote)
+  endif()
+  if(NOT TARGET ${target} OR NOT intervote_${k}_FOUND)
+    message(FATAL_ERROR "find_package(intervote) without COMPONENTS did not give ${target}")
+  endif()
+endforeach()
