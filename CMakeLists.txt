@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.25)
+cmake_minimum_required(VERSION 3.22)
 project(intervote VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Behaviour-based action selection by voting over continuous alternatives")
 

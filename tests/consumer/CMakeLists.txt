@@ -3,7 +3,7 @@
 # alone in a directory of its own (component/), with the optional packages it does not need
 # disabled. Then the package as a whole: no COMPONENTS gives every component, and unknown or
 # unbuilt components, or a missing dependency, fail with a message naming them.
-cmake_minimum_required(VERSION 3.25)
+cmake_minimum_required(VERSION 3.22)
 project(intervote_consumer LANGUAGES CXX)
 
 set(INTERVOTE_COMPONENTS "" CACHE STRING "The components of the installed intervote, by commas")
