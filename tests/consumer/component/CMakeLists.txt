@@ -5,7 +5,8 @@
 # need define no target. Then the component's program is built (and run by run_consumer.cmake).
 set(c ${INTERVOTE_COMPONENT})
 # What each component needs (the expectation, written here apart from cmake/package.cmake):
-# the solvers that builtins registers and sim's exact methods (nlopt) only when built.
+# the solvers that builtins registers, and sim's exact and polygon methods' (nlopt; cgal with
+# linear), only when built.
 set(needs_core "")
 set(needs_io core)
 set(needs_linear core io)
@@ -18,9 +19,12 @@ foreach(solver linear cgal nlopt)
   endif()
 endforeach()
 set(needs_sim core io)
-if(nlopt IN_LIST INTERVOTE_COMPONENTS)
-  list(APPEND needs_sim nlopt)
-endif()
+foreach(solver linear cgal nlopt)
+  if(solver IN_LIST INTERVOTE_COMPONENTS AND NOT (solver STREQUAL "linear"
+                                                  AND NOT cgal IN_LIST INTERVOTE_COMPONENTS))
+    list(APPEND needs_sim ${solver})
+  endif()
+endforeach()
 set(needs_experiment ${needs_sim} sim)
 set(needs_cli "")
 set(packages_io nlohmann_json)
