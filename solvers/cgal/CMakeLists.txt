@@ -22,7 +22,7 @@ target_include_directories(intervote_cgal PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # CGAL is private: the public headers only declare the exact types. intervote::cgal_exact adds
 # what a translation unit including intervote/cgal/exact.hpp needs: CGAL's compile options,
-# which must match the library's (exact.hpp refuses to compile without them).
+# which must match the library's (kernel.hpp, under exact.hpp, stops without them).
 target_link_libraries(intervote_cgal PUBLIC intervote::core intervote::io intervote::linear
                       PRIVATE CGAL::CGAL $<BUILD_INTERFACE:intervote_warnings>)
 target_compile_definitions(intervote_cgal PRIVATE INTERVOTE_CGAL_EXACT)
