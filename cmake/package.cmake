@@ -69,9 +69,7 @@ intervote_component(linear TARGETS intervote_linear PACKAGES "Eigen3|3.3|NO_MODU
 intervote_component(cgal TARGETS intervote_cgal intervote_cgal_exact PACKAGES CGAL)
 intervote_component(nlopt TARGETS intervote_nlopt PACKAGES "NLopt|2.7")
 intervote_component(builtins TARGETS intervote_builtins)
-# sim/CMakeLists.txt installs intervote::sim into the set of the former single targets file;
-# that set now holds it alone.
-intervote_component(sim TARGETS intervote_sim EXPORT intervoteTargets)
+intervote_component(sim TARGETS intervote_sim)
 intervote_component(experiment TARGETS intervote_experiment PACKAGES SQLite3)
 intervote_component(cli TARGETS intervote)  # the program, as intervote::intervote
 string(PREPEND INTERVOTE_PACKAGE_COMPONENTS "set(_intervote_components ${_intervote_built})\n")

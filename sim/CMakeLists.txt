@@ -34,7 +34,7 @@ if(TARGET intervote_cgal)
   target_compile_definitions(intervote_sim PRIVATE INTERVOTE_SIM_HAVE_CGAL)
 endif()
 
-install(TARGETS intervote_sim EXPORT intervoteTargets
+install(TARGETS intervote_sim EXPORT intervote_simTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/intervote/sim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/intervote)

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "cgal_support.hpp"
+#include "intervote/linear/polytope.hpp"
 #include "intervote/random.hpp"
 #include "intervote/restriction/restriction.hpp"
 
@@ -80,3 +81,25 @@ TEST(PolygonPieces, ManyPartsJoinAcrossTheSeam) {
 }
 
 }  // namespace
+
+TEST(PolygonForbid, SegmentOnTheSeamLosesOnlyTheTriangleCrossingIt) {
+  // A fuzzing finding (seed 4343). c0 circular on [-16, -14]; the triangle over (c1, c0) runs
+  // from c0 = -15.5 past the seam to -13.875, so its convex route is two parts: c0 in
+  // [-15.5, -14] and its copy one period down, on [-16, -15.875]. On the seam's line c0 = -16
+  // (= -14) the triangle's interior is c1 in (-5.0769..., -4.5), where its long edge
+  // 7.5 c0 - 1.625 c1 = -96.75 crosses c0 = -14: only that goes. Peeled part by part, the line
+  // lost [-5.75, -5.077] as well.
+  const auto d = std::make_shared<const Domain>(
+      std::vector<Component>{{"c0", -16, -14, true}, {"c1", -7, 3, false}});
+  const auto r = std::make_shared<PolygonRestriction>(
+      d, std::array<std::string, 2>{"c1", "c0"}, Ring{{-12, -15.5}, {-4.5, -15.5}, {-4.5, -13.875}},
+      std::vector<Ring>{}, Mode::forbid);
+  ASSERT_NE(r->convex_parts(), nullptr);
+  EXPECT_EQ(r->convex_parts()->size(), 2u);
+  const RegionPtr line = r->apply(std::make_shared<BoxRegion>(d, Box{{-16, -16}, {-5.75, 3}}));
+  const double cross = -8.25 / 1.625;  // 7.5 (-14) - 1.625 c1 = -96.75
+  for (double c1 : {-5.75, -5.5, cross - 0.01, -4.5, -4.0, 3.0})
+    EXPECT_TRUE(line->contains({-16, c1})) << c1;
+  for (double c1 : {cross + 0.01, -4.8, -4.51})
+    EXPECT_FALSE(line->contains({-16, c1})) << c1;
+}

@@ -263,7 +263,18 @@ RegionPtr PolygonRestriction::apply(const RegionPtr& region) const {
       parts = linear::PolytopeRegion::parts_of(as_span(*boxes));
     else if (polytopes)
       parts = polytopes->parts();
-    if (region->as_boxes() || polytopes)
+    // A part flat on a circle's seam meets the convex parts on both sides of it, each written
+    // for its own reading of the seam's point, and a part peeled by one keeps facets the other
+    // cannot read (fuzz_polygon, seed 4343): the polygon set, which glues the seam, decides it.
+    const bool on_seam = std::any_of(parts.begin(), parts.end(), [&](const linear::Polytope& p) {
+      for (std::size_t c : {plane_->first(), plane_->second()}) {
+        const Component& comp = (*domain_)[c];
+        const Interval& v = p.box[c];
+        if (comp.circular && v.degenerate() && (v.lo == comp.min || v.lo == comp.max)) return true;
+      }
+      return false;
+    });
+    if ((region->as_boxes() || polytopes) && !on_seam)
       return mode_ == Mode::keep ? linear::PolytopeRegion::keep_any(domain_, parts, *convex_)
                                  : linear::PolytopeRegion::forbid_all(domain_, parts, *convex_);
   }
