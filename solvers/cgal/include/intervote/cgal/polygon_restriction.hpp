@@ -26,10 +26,11 @@ class PlaneSet;
 // reach past [min, max] (a heading from -10 to 10): the polygon is mapped onto the circle by
 // cutting it at the seam (its copies shifted by whole periods, intersected with the band).
 //
-// A polygon without holes whose convex parts have edges on lines with exact double coefficients
-// (integer or binary-fraction coordinates, say) is applied as those convex parts, by the linear
-// solver's peeling (intervote::linear: exact, and a rectangle is a box restriction); a polygon
-// with holes, a union of shapes, or one with other coordinates is a CGAL polygon set.
+// A polygon without holes whose edges lie on lines with exact double coefficients (integer or
+// binary-fraction coordinates, say) is applied as convex parts (itself when convex, else its
+// slabs across one axis) by the linear solver's peeling (intervote::linear: exact, and a
+// rectangle is a box restriction); a polygon with holes, a union of shapes, one with other
+// coordinates, or a region flat on a circle's seam goes to a CGAL polygon set.
 // apply() is exact on BoxRegion, PolytopeRegion (over the plane) and PolygonRegion over the same
 // two components; any other region is handed to its constrain() (the core's paving, certified by
 // classify()).
