@@ -2,21 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
-#include <list>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Partition_traits_2.h>
-#include <CGAL/partition_2.h>
+#include <CGAL/Polygon_2_algorithms.h>
 
 namespace intervote::cgal::detail {
 
 namespace {
 
-// The partition only selects diagonals between the polygon's vertices (exact predicates on
-// doubles): no point is constructed, so the inexact-constructions kernel is exact here.
+// Only predicates on the polygon's own vertices (orientation, comparisons at a vertex's
+// coordinate): no point is constructed, so the inexact-constructions kernel is exact here.
 using PK = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Traits = CGAL::Partition_traits_2<PK>;
 
 // a + b when it is exactly a double.
 std::optional<double> exact_sum(double a, double b) {
@@ -76,33 +72,25 @@ struct Part {
   std::vector<std::array<std::size_t, 2>> edges;
 };
 
-// CGAL's convex partition: diagonals between the polygon's vertices.
-std::vector<Part> partition(const std::vector<std::array<double, 2>>& ring) {
-  std::vector<Traits::Point_2> points;
+// The polygon itself as one part, when it is convex (exact orientation tests on doubles).
+std::optional<Part> whole_if_convex(const std::vector<std::array<double, 2>>& ring) {
+  std::vector<PK::Point_2> points;
   for (const auto& v : ring)
     points.emplace_back(v[0], v[1]);
-  std::list<Traits::Polygon_2> polygons;
-  if (points.size() <= 16)
-    CGAL::optimal_convex_partition_2(points.begin(), points.end(), std::back_inserter(polygons));
-  else
-    CGAL::approx_convex_partition_2(points.begin(), points.end(), std::back_inserter(polygons));
-  std::vector<Part> out;
-  for (const Traits::Polygon_2& polygon : polygons) {
-    Part part;
-    for (auto it = polygon.vertices_begin(); it != polygon.vertices_end(); ++it)
-      part.vertices.push_back({it->x(), it->y()});
-    for (std::size_t k = 0; k < part.vertices.size(); ++k)
-      part.edges.push_back({k, (k + 1) % part.vertices.size()});
-    out.push_back(std::move(part));
-  }
-  return out;
+  if (!CGAL::is_convex_2(points.begin(), points.end(), PK())) return std::nullopt;
+  Part part;
+  part.vertices = ring;
+  for (std::size_t k = 0; k < ring.size(); ++k)
+    part.edges.push_back({k, (k + 1) % ring.size()});
+  return part;
 }
 
 // The polygon cut into slabs across `axis` at its vertices' coordinates: in each slab the
 // polygon is the stretches between pairs of edges, each a trapezoid bounded by the slab and two
 // of the polygon's own edges (no new line). Trapezoids that continue between the same two edges
 // are one part. The parts lie side by side along the axis, so a region peeled by them splits
-// about twice per part, where a partition by diagonals can split every piece again.
+// about twice per part, where a partition by diagonals (CGAL's Partition_2, tried
+// first) split every piece again.
 std::vector<Part> slabs(const std::vector<std::array<double, 2>>& ring, std::size_t axis) {
   const std::size_t n = ring.size(), other = 1 - axis;
   auto point = [&](std::size_t k) {  // u along the axis, w across it
@@ -187,8 +175,10 @@ std::vector<Part> slabs(const std::vector<std::array<double, 2>>& ring, std::siz
 std::optional<std::vector<linear::Polytope>> convex_parts(
     const Domain& d, const Plane& plane, const std::vector<std::array<double, 2>>& ring) {
   // A convex polygon is one part; any other is cut into slabs, across the axis that gives fewer.
-  std::vector<Part> parts = partition(ring);
-  if (parts.size() > 1) {
+  std::vector<Part> parts;
+  if (std::optional<Part> whole = whole_if_convex(ring)) {
+    parts.push_back(std::move(*whole));
+  } else {
     std::vector<Part> across_x = slabs(ring, 0), across_y = slabs(ring, 1);
     parts = across_y.size() < across_x.size() ? std::move(across_y) : std::move(across_x);
   }
