@@ -1,10 +1,12 @@
 #include "intervote/sim/cell_polygon.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <set>
+#include <span>
 
 #include "intervote/sim/behaviors.hpp"
 
@@ -41,16 +43,21 @@ Crossing cross(Vec2 p, Cell c, double h) {
   auto term = [](double gap, double u, double du) {
     return Term{gap / u, -gap * du / (u * u) * kRad};
   };
-  std::vector<Term> entries{Term{0, 0}}, exits;
+  // Entries: 0 and one per slab the ray crosses; exits: one per such slab.
+  std::array<Term, 3> entry_terms{Term{0, 0}};
+  std::array<Term, 2> exit_terms{};
+  std::size_t crossed = 0;
   auto slab = [&](double lo, double width, double pos, double u, double du) {
     if (u == 0) return;  // parallel: the slab holds p (the heading is in the sector) or misses
     const double first = u > 0 ? lo - pos : lo + width - pos;
     const double second = u > 0 ? lo + width - pos : lo - pos;
-    entries.push_back(term(first, u, du));
-    exits.push_back(term(second, u, du));
+    entry_terms[1 + crossed] = term(first, u, du);
+    exit_terms[crossed++] = term(second, u, du);
   };
   slab(c.x, 1, p.x, ux, uy);
   slab(c.y, 1, p.y, uy, -ux);
+  const std::span<const Term> entries(entry_terms.data(), 1 + crossed);
+  const std::span<const Term> exits(exit_terms.data(), crossed);
   Crossing x;
   x.in = -kInf;
   for (const Term& t : entries)
