@@ -1,6 +1,7 @@
 #include "intervote/sim/method.hpp"
 
 #include <algorithm>
+#include <array>
 #include <set>
 
 #include "intervote/arbiter/arbiter.hpp"
@@ -17,8 +18,32 @@ using nlohmann::json;
 
 namespace {
 
-constexpr std::string_view kExact = "exact-";
-constexpr std::string_view kPolygon = "polygon-";
+// AvoidObstacle's restriction forms: the name a method writes, the prefix of the built-in
+// methods that use it, and the solver it needs.
+struct Form {
+  RestrictionForm form;
+  std::string_view name;
+  std::string_view prefix;   // empty: the paper's methods
+  std::string_view library;  // empty: the core's
+  std::string_view package;
+  bool (*available)();
+};
+constexpr bool always() {
+  return true;
+}
+constexpr std::array<Form, 3> kForms{{
+    {RestrictionForm::box, "box", "", "", "", always},
+    {RestrictionForm::polygon, "polygon", "polygon-", "intervote::cgal", "CGAL",
+     polygon_restriction_available},
+    {RestrictionForm::exact, "exact", "exact-", "intervote::nlopt", "NLopt",
+     exact_restriction_available},
+}};
+
+const Form& form_of(RestrictionForm f) {
+  for (const Form& x : kForms)
+    if (x.form == f) return x;
+  return kForms[0];
+}
 
 // The core's kinds under the simulator's defaults, built once.
 const Registry& simulator_core() {
@@ -50,9 +75,10 @@ std::vector<std::string> paper_method_names() {
 
 std::vector<std::string> builtin_method_names() {
   std::vector<std::string> out = paper_method_names();
-  for (std::string_view prefix : {kExact, kPolygon})
-    for (const char* n : {"median-before", "median-after", "one-of-result"})
-      out.push_back(std::string(prefix) + n);
+  for (const Form& f : kForms)
+    if (!f.prefix.empty())
+      for (const char* n : {"median-before", "median-after", "one-of-result"})
+        out.push_back(std::string(f.prefix) + n);
   for (const ArbiterEntry& e : core_registry().arbiters.entries())
     out.push_back(e.name);
   return out;
@@ -77,13 +103,11 @@ Method method_by_name(std::string_view name, const std::string& field) {
   Method m;
   m.name = std::string(name);
   std::string_view preset_name = name;
-  if (name.starts_with(kExact)) {
-    preset_name.remove_prefix(kExact.size());
-    m.restriction = RestrictionForm::exact;
-  } else if (name.starts_with(kPolygon)) {
-    preset_name.remove_prefix(kPolygon.size());
-    m.restriction = RestrictionForm::polygon;
-  }
+  for (const Form& f : kForms)
+    if (!f.prefix.empty() && name.starts_with(f.prefix)) {
+      preset_name.remove_prefix(f.prefix.size());
+      m.restriction = f.form;
+    }
   // A baseline decides on the interval proposals of median-after, without a vote.
   const bool baseline = simulator_core().arbiters.find(preset_name) != nullptr;
   m.options = preset(baseline ? "median-after" : preset_name, field);
@@ -93,25 +117,16 @@ Method method_by_name(std::string_view name, const std::string& field) {
 }
 
 bool available(const Method& m) {
-  switch (m.restriction) {
-    case RestrictionForm::box:
-      return true;
-    case RestrictionForm::polygon:
-      return polygon_restriction_available();
-    case RestrictionForm::exact:
-      return exact_restriction_available();
-  }
-  return false;
+  return form_of(m.restriction).available();
 }
 
 void require_available(const Method& m) {
   if (available(m)) return;
-  const bool polygon = m.restriction == RestrictionForm::polygon;
-  throw InputError("method", "'" + m.name + "' uses the " + (polygon ? "polygon" : "exact") +
-                                 " restriction, which needs " +
-                                 (polygon ? "intervote::cgal" : "intervote::nlopt") +
-                                 "; this build has none (configure with " +
-                                 (polygon ? "CGAL" : "NLopt") + ")");
+  const Form& f = form_of(m.restriction);
+  throw InputError("method", "'" + m.name + "' uses the " + std::string(f.name) +
+                                 " restriction, which needs " + std::string(f.library) +
+                                 "; this build has none (configure with " + std::string(f.package) +
+                                 ")");
 }
 
 namespace {
@@ -258,15 +273,7 @@ nlohmann::ordered_json to_json(const Method& m) {
 }
 
 std::string_view to_string(RestrictionForm f) {
-  switch (f) {
-    case RestrictionForm::box:
-      return "box";
-    case RestrictionForm::polygon:
-      return "polygon";
-    case RestrictionForm::exact:
-      return "exact";
-  }
-  return "box";
+  return form_of(f).name;
 }
 
 std::string_view to_string(AvoidProposals a) {
@@ -274,9 +281,8 @@ std::string_view to_string(AvoidProposals a) {
 }
 
 RestrictionForm parse_restriction_form(std::string_view s, const std::string& field) {
-  if (s == "box") return RestrictionForm::box;
-  if (s == "polygon") return RestrictionForm::polygon;
-  if (s == "exact") return RestrictionForm::exact;
+  for (const Form& f : kForms)
+    if (s == f.name) return f.form;
   throw InputError(field,
                    "unknown restriction form '" + std::string(s) + "' (box, polygon, exact)");
 }
