@@ -123,10 +123,7 @@ void make_restrictions(Case& k) {
 // With INTERVOTE_FUZZ_VERBOSE set: the decoded case, to read a finding.
 void describe(const Case& k) {
   if (!fuzz::verbose()) return;
-  const Domain& d = *k.domain;
-  for (std::size_t i = 0; i < d.size(); ++i)
-    std::fprintf(stderr, "%s [%g, %g]%s box [%.17g, %.17g]\n", d[i].name.c_str(), d[i].min,
-                 d[i].max, d[i].circular ? " circular" : "", k.box[i].lo, k.box[i].hi);
+  fuzz::describe_box(*k.domain, k.box);
   auto ring = [](const char* what, const PolygonRestriction::Ring& r) {
     std::fprintf(stderr, "  %s", what);
     for (const auto& v : r)

@@ -1,9 +1,11 @@
 #pragma once
 
 // Shared by the fuzz targets that restrict a box (fuzz_polygon, fuzz_linear): points drawn in
-// the box, and the test that a point lies on no restriction's boundary.
+// the box, the test that a point lies on no restriction's boundary, and the case's domain and
+// box printed for a finding.
 
 #include <algorithm>
+#include <cstdio>
 #include <optional>
 
 #include "intervote/geometry/box.hpp"
@@ -11,6 +13,13 @@
 #include "intervote/restriction/restriction.hpp"
 
 namespace intervote::fuzz {
+
+// The domain's components and the box on each, on standard error (INTERVOTE_FUZZ_VERBOSE).
+inline void describe_box(const Domain& d, const Box& b) {
+  for (std::size_t i = 0; i < d.size(); ++i)
+    std::fprintf(stderr, "%s [%g, %g]%s box [%.17g, %.17g]\n", d[i].name.c_str(), d[i].min,
+                 d[i].max, d[i].circular ? " circular" : "", b[i].lo, b[i].hi);
+}
 
 // A point of the box drawn at random, off the domain's linear edges (where a polygon's
 // admits() and the regions deliberately differ, see docs/architecture.md).
