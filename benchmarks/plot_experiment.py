@@ -21,7 +21,7 @@ import os
 import sqlite3
 import sys
 
-SCHEMA_VERSION = 2  # intervote::experiment::kSchemaVersion
+SCHEMA_VERSION = 3  # intervote::experiment::kSchemaVersion
 APPLICATION_ID = 0x49565445  # intervote::experiment::kApplicationId
 # The paper's presets in its order (Table 2); other methods follow by name.
 PAPER_ORDER = ["no-indiff-1", "no-indiff-2", "product", "median-before", "median-after",

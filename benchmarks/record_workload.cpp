@@ -45,7 +45,8 @@ int record(int argc, char** argv) {
       std::size_t kept = 0;
       for (std::size_t run = 0; kept < per_rate; ++run) {
         const std::uint64_t run_seed = iv::experiment::run_seed(seed, name, rate, run);
-        iv::sim::Episode e(config, method, rate, run_seed);
+        iv::sim::Episode e(config, method, rate,
+                           {iv::experiment::world_seed(seed, rate, run), run_seed});
         while (!e.done() && kept < per_rate) {
           const iv::sim::StepRecord rec = e.step();
           nlohmann::json behaviors = nlohmann::json::array();

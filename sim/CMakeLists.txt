@@ -8,6 +8,7 @@ add_library(intervote_sim
   src/exact_restriction.cpp
   src/grid.cpp
   src/method.cpp
+  src/placement.cpp
   src/polygon_restriction.cpp
   src/smoothness.cpp
   src/world.cpp

@@ -18,6 +18,7 @@ add_library(intervote_core
   pipeline/workspace.cpp
   parameters.cpp
   random.cpp
+  thread_clock.cpp
   region/box_region.cpp
   region/connected.cpp
   region/median.cpp

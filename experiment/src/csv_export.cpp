@@ -41,18 +41,21 @@ std::string nullable(const std::optional<double>& v) {
 }  // namespace
 
 void write_runs_csv(const Store& store, std::ostream& out) {
-  out << "experiment,experiment_seed,world,method,rate,run,seed,success,steps,locked_no_action,"
-         "locked_blocked,decision_us_mean,decision_us_median,decision_us_max,agenda_mean,"
+  out << "experiment,experiment_seed,world,method,rate,run,seed,world_seed,success,steps,"
+         "locked_no_action,locked_blocked,decision_us_mean,decision_us_median,decision_us_max,"
+         "decision_cpu_us_mean,decision_cpu_us_median,decision_cpu_us_max,agenda_mean,"
          "agenda_max,smoothness,clearance_min\n";
   for (const ExperimentRecord& e : store.experiments()) {
     const std::string world = field(world_name(e));
     for (const sim::RunResult& r : store.runs(e.id))
       out << e.id << ',' << e.seed << ',' << world << ',' << field(r.method) << ','
-          << number(r.rate) << ',' << r.run << ',' << r.seed << ',' << (r.success ? 1 : 0) << ','
-          << r.steps << ',' << r.locked_no_action << ',' << r.locked_blocked << ','
-          << number(r.decision_us_mean) << ',' << number(r.decision_us_median) << ','
-          << number(r.decision_us_max) << ',' << number(r.agenda_mean) << ',' << r.agenda_max << ','
-          << nullable(r.smoothness) << ',' << nullable(r.clearance_min) << '\n';
+          << number(r.rate) << ',' << r.run << ',' << r.seed << ',' << r.world_seed << ','
+          << (r.success ? 1 : 0) << ',' << r.steps << ',' << r.locked_no_action << ','
+          << r.locked_blocked << ',' << number(r.decision_us_mean) << ','
+          << number(r.decision_us_median) << ',' << number(r.decision_us_max) << ','
+          << number(r.decision_cpu_us_mean) << ',' << number(r.decision_cpu_us_median) << ','
+          << number(r.decision_cpu_us_max) << ',' << number(r.agenda_mean) << ',' << r.agenda_max
+          << ',' << nullable(r.smoothness) << ',' << nullable(r.clearance_min) << '\n';
   }
 }
 
@@ -64,14 +67,15 @@ void write_experiments_csv(const Store& store, std::ostream& out) {
 }
 
 void write_steps_csv(const Store& store, std::ostream& out) {
-  out << "experiment,method,rate,run,step,x,y,speed,heading,lock,decision_us,agenda\n";
+  out << "experiment,method,rate,run,step,x,y,speed,heading,lock,decision_us,decision_cpu_us,"
+         "agenda\n";
   for (const ExperimentRecord& e : store.experiments())
     for (const sim::RunResult& r : store.runs(e.id))
       for (const StepRow& s : store.trace(e.id, {r.method, r.rate, r.run}))
         out << e.id << ',' << field(r.method) << ',' << number(r.rate) << ',' << r.run << ','
             << s.step << ',' << number(s.x) << ',' << number(s.y) << ',' << nullable(s.speed) << ','
             << nullable(s.heading) << ',' << to_string(s.lock) << ',' << number(s.decision_us)
-            << ',' << s.agenda << '\n';
+            << ',' << number(s.decision_cpu_us) << ',' << s.agenda << '\n';
 }
 
 std::vector<std::filesystem::path> export_csv(const std::filesystem::path& database,

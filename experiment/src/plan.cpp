@@ -59,11 +59,13 @@ std::vector<Task> make_plan(const std::vector<std::string>& methods,
 
   std::vector<Task> tasks;
   std::size_t position = 0;
-  for (const std::string& m : methods)
-    for (double r : rates)
-      for (std::size_t run = 0; run < runs; ++run, ++position)
-        if (position % shard.count == shard.index - 1)
-          tasks.push_back({m, r + 0.0, run, run_seed(experiment_seed, m, r, run)});
+  for (std::size_t run = 0; run < runs; ++run)
+    for (double r : rates) {
+      if (position++ % shard.count != shard.index - 1) continue;
+      const std::uint64_t world = world_seed(experiment_seed, r, run);
+      for (const std::string& m : methods)
+        tasks.push_back({m, r + 0.0, run, run_seed(experiment_seed, m, r, run), world});
+    }
   return tasks;
 }
 

@@ -73,7 +73,8 @@ class Channel {
 };
 
 void check_result(const Task& task, const sim::RunResult& r) {
-  if (r.method != task.method || r.rate != task.rate || r.run != task.run || r.seed != task.seed)
+  if (r.method != task.method || r.rate != task.rate || r.run != task.run || r.seed != task.seed ||
+      r.world_seed != task.world_seed)
     throw Error("the episode for " + describe(task) + " returned the result of another run (" +
                 "method " + r.method + ", run " + std::to_string(r.run) + ", seed " +
                 std::to_string(r.seed) + ")");

@@ -38,4 +38,11 @@ std::uint64_t run_seed(std::uint64_t experiment_seed, std::string_view method, d
   return combine(h, static_cast<std::uint64_t>(run));
 }
 
+std::uint64_t world_seed(std::uint64_t experiment_seed, double rate, std::size_t run) {
+  std::uint64_t h = fmix(experiment_seed + kGolden);
+  h = combine(h, 0x776f726c64ULL);
+  h = combine(h, std::bit_cast<std::uint64_t>(rate + 0.0));
+  return combine(h, static_cast<std::uint64_t>(run));
+}
+
 }  // namespace intervote::experiment

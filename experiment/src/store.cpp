@@ -78,25 +78,28 @@ struct Store::Impl {
     r.rate = s.real(first + 1);
     r.run = to_count(s.int64(first + 2), db.label(), "runs.run");
     r.seed = parse_seed(s.text(first + 3), db.label(), "runs.seed");
-    r.success = s.int64(first + 4) != 0;
-    r.steps = to_count(s.int64(first + 5), db.label(), "runs.steps");
-    r.locked_no_action = to_count(s.int64(first + 6), db.label(), "runs.locked_no_action");
-    r.locked_blocked = to_count(s.int64(first + 7), db.label(), "runs.locked_blocked");
-    r.decision_us_mean = s.real(first + 8);
-    r.decision_us_median = s.real(first + 9);
-    r.decision_us_max = s.real(first + 10);
-    r.agenda_mean = s.real(first + 11);
-    r.agenda_max = to_count(s.int64(first + 12), db.label(), "runs.agenda_max");
-    r.smoothness = s.optional_real(first + 13);
-    r.clearance_min = s.optional_real(first + 14);
+    r.world_seed = parse_seed(s.text(first + 4), db.label(), "runs.world_seed");
+    r.success = s.int64(first + 5) != 0;
+    r.steps = to_count(s.int64(first + 6), db.label(), "runs.steps");
+    r.locked_no_action = to_count(s.int64(first + 7), db.label(), "runs.locked_no_action");
+    r.locked_blocked = to_count(s.int64(first + 8), db.label(), "runs.locked_blocked");
+    r.decision_us_mean = s.real(first + 9);
+    r.decision_us_median = s.real(first + 10);
+    r.decision_us_max = s.real(first + 11);
+    r.decision_cpu_us_mean = s.real(first + 12);
+    r.decision_cpu_us_median = s.real(first + 13);
+    r.decision_cpu_us_max = s.real(first + 14);
+    r.agenda_mean = s.real(first + 15);
+    r.agenda_max = to_count(s.int64(first + 16), db.label(), "runs.agenda_max");
+    r.smoothness = s.optional_real(first + 17);
+    r.clearance_min = s.optional_real(first + 18);
     return r;
   }
 
   void insert_steps(std::int64_t run_id, const Trace& trace) {
-    sql::Statement s(
-        db,
-        "INSERT INTO steps (run, step, x, y, speed, heading, lock, decision_us, agenda) "
-        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    sql::Statement s(db,
+                     "INSERT INTO steps (run, step, x, y, speed, heading, lock, decision_us, "
+                     "decision_cpu_us, agenda) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     for (const StepRow& row : trace) {
       s.bind(1, run_id).bind(2, to_int(row.step)).bind(3, row.x).bind(4, row.y);
       s.bind(5, row.speed).bind(6, row.heading);
@@ -104,7 +107,7 @@ struct Store::Impl {
         s.bind_null(7);
       else
         s.bind(7, to_string(row.lock));
-      s.bind(8, row.decision_us).bind(9, to_int(row.agenda));
+      s.bind(8, row.decision_us).bind(9, row.decision_cpu_us).bind(10, to_int(row.agenda));
       s.run();
       s.reset();
     }
@@ -124,9 +127,14 @@ struct Store::Impl {
     if (app != kApplicationId)
       throw InputError(db.label(), "an SQLite database of something else, not intervote results");
     if (version != kSchemaVersion)
-      throw InputError(db.label(), "intervote results of schema version " +
-                                       std::to_string(version) + "; this build reads version " +
-                                       std::to_string(kSchemaVersion));
+      throw InputError(
+          db.label(),
+          "intervote results of schema version " + std::to_string(version) +
+              "; this build reads version " + std::to_string(kSchemaVersion) +
+              (version < kSchemaVersion ? " (older results are not converted: their runs "
+                                          "did not share worlds across methods; run the "
+                                          "experiment again into a new database)"
+                                        : ""));
     return false;
   }
 
@@ -318,13 +326,17 @@ WriteOutcome Store::write_run(std::int64_t experiment, const sim::RunResult& r,
       return;
     }
     sql::Statement s(db, std::string("INSERT INTO runs (experiment, ") + kRunColumns +
-                             ") VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                             ") VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+                             "?, ?)");
     s.bind(1, experiment).bind(2, r.method).bind(3, r.rate + 0.0).bind(4, to_int(r.run));
-    s.bind(5, std::to_string(r.seed)).bind(6, std::int64_t{r.success ? 1 : 0});
-    s.bind(7, to_int(r.steps)).bind(8, to_int(r.locked_no_action));
-    s.bind(9, to_int(r.locked_blocked)).bind(10, r.decision_us_mean);
-    s.bind(11, r.decision_us_median).bind(12, r.decision_us_max).bind(13, r.agenda_mean);
-    s.bind(14, to_int(r.agenda_max)).bind(15, r.smoothness).bind(16, r.clearance_min);
+    s.bind(5, std::to_string(r.seed)).bind(6, std::to_string(r.world_seed));
+    s.bind(7, std::int64_t{r.success ? 1 : 0});
+    s.bind(8, to_int(r.steps)).bind(9, to_int(r.locked_no_action));
+    s.bind(10, to_int(r.locked_blocked)).bind(11, r.decision_us_mean);
+    s.bind(12, r.decision_us_median).bind(13, r.decision_us_max);
+    s.bind(14, r.decision_cpu_us_mean).bind(15, r.decision_cpu_us_median);
+    s.bind(16, r.decision_cpu_us_max).bind(17, r.agenda_mean);
+    s.bind(18, to_int(r.agenda_max)).bind(19, r.smoothness).bind(20, r.clearance_min);
     s.run();
     if (trace) impl_->insert_steps(db.last_insert_rowid(), *trace);
   });
@@ -343,7 +355,8 @@ std::vector<sim::RunResult> Store::runs(std::int64_t experiment) const {
 
 Trace Store::trace(std::int64_t experiment, const RunKey& key) const {
   sql::Statement s(impl_->db,
-                   "SELECT s.step, s.x, s.y, s.speed, s.heading, s.lock, s.decision_us, s.agenda "
+                   "SELECT s.step, s.x, s.y, s.speed, s.heading, s.lock, s.decision_us, "
+                   "s.decision_cpu_us, s.agenda "
                    "FROM steps s JOIN runs r ON s.run = r.id WHERE r.experiment = ? AND "
                    "r.method = ? AND r.rate = ? AND r.run = ? ORDER BY s.step");
   s.bind(1, experiment).bind(2, key.method).bind(3, key.rate + 0.0).bind(4, to_int(key.run));
@@ -353,7 +366,7 @@ Trace Store::trace(std::int64_t experiment, const RunKey& key) const {
     out.push_back({to_count(s.int64(0), label, "steps.step"), s.real(1), s.real(2),
                    s.optional_real(3), s.optional_real(4),
                    s.is_null(5) ? LockCause::none : parse_lock_cause(s.text(5)), s.real(6),
-                   to_count(s.int64(7), label, "steps.agenda")});
+                   s.real(7), to_count(s.int64(8), label, "steps.agenda")});
   return out;
 }
 
@@ -382,10 +395,10 @@ std::string world_name(const ExperimentRecord& record) {
 
 bool same_result(const sim::RunResult& a, const sim::RunResult& b) {
   return a.method == b.method && a.rate == b.rate && a.run == b.run && a.seed == b.seed &&
-         a.success == b.success && a.steps == b.steps && a.locked_no_action == b.locked_no_action &&
-         a.locked_blocked == b.locked_blocked && a.agenda_mean == b.agenda_mean &&
-         a.agenda_max == b.agenda_max && a.smoothness == b.smoothness &&
-         a.clearance_min == b.clearance_min;
+         a.world_seed == b.world_seed && a.success == b.success && a.steps == b.steps &&
+         a.locked_no_action == b.locked_no_action && a.locked_blocked == b.locked_blocked &&
+         a.agenda_mean == b.agenda_mean && a.agenda_max == b.agenda_max &&
+         a.smoothness == b.smoothness && a.clearance_min == b.clearance_min;
 }
 
 }  // namespace intervote::experiment

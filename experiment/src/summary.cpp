@@ -12,7 +12,7 @@ std::vector<SummaryRow> summarize(const Store& store, std::int64_t experiment,
                                   const std::vector<std::string>& method_order) {
   struct Sums {
     std::size_t runs = 0, successes = 0, success_steps = 0, smooth_runs = 0, clear_runs = 0;
-    double locked_pct = 0, decision_us = 0, smoothness = 0, clearance = 0;
+    double locked_pct = 0, decision_cpu_us = 0, smoothness = 0, clearance = 0;
   };
   std::map<std::pair<std::string, double>, Sums> groups;
   for (const sim::RunResult& r : store.runs(experiment)) {
@@ -24,7 +24,7 @@ std::vector<SummaryRow> summarize(const Store& store, std::int64_t experiment,
     }
     if (r.steps > 0)
       s.locked_pct += 100.0 * static_cast<double>(r.locked()) / static_cast<double>(r.steps);
-    s.decision_us += r.decision_us_mean;
+    s.decision_cpu_us += r.decision_cpu_us_median;
     if (r.smoothness) {
       ++s.smooth_runs;
       s.smoothness += *r.smoothness;
@@ -43,7 +43,7 @@ std::vector<SummaryRow> summarize(const Store& store, std::int64_t experiment,
     const auto n = static_cast<double>(s.runs);
     rows.push_back({key.first, key.second, s.runs, 100.0 * static_cast<double>(s.successes) / n,
                     mean(static_cast<double>(s.success_steps), s.successes), s.locked_pct / n,
-                    s.decision_us / n, mean(s.smoothness, s.smooth_runs),
+                    s.decision_cpu_us / n, mean(s.smoothness, s.smooth_runs),
                     mean(s.clearance, s.clear_runs)});
   }
   const auto rank = [&](const std::string& method) {
@@ -63,8 +63,8 @@ std::string format_summary(const std::vector<SummaryRow>& rows) {
   const int w = static_cast<int>(width);
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "%-*s %6s %5s %9s %10s %9s %13s %10s %9s\n", w, "method", "rate",
-                "runs", "success%", "steps", "locked%", "decision_us", "smoothness", "clearance");
+  std::snprintf(line, sizeof line, "%-*s %6s %5s %9s %10s %9s %14s %10s %9s\n", w, "method", "rate",
+                "runs", "success%", "steps", "locked%", "cpu_us_median", "smoothness", "clearance");
   out += line;
   // "-" for NaN (no run to average).
   const auto cell = [](double v, const char* format) {
@@ -76,9 +76,9 @@ std::string format_summary(const std::vector<SummaryRow>& rows) {
     return std::string(text);
   };
   for (const SummaryRow& r : rows) {
-    std::snprintf(line, sizeof line, "%-*s %6g %5zu %9.1f %10s %9.2f %13.1f %10s %9s\n", w,
+    std::snprintf(line, sizeof line, "%-*s %6g %5zu %9.1f %10s %9.2f %14.1f %10s %9s\n", w,
                   r.method.c_str(), r.rate, r.runs, r.success_pct,
-                  cell(r.mean_steps, "%.1f").c_str(), r.locked_pct, r.decision_us,
+                  cell(r.mean_steps, "%.1f").c_str(), r.locked_pct, r.decision_cpu_us,
                   cell(r.smoothness, "%.1f").c_str(), cell(r.clearance, "%.3f").c_str());
     out += line;
   }

@@ -36,6 +36,7 @@
 #include "intervote/select/fallback.hpp"
 #include "intervote/select/point_selector.hpp"
 #include "intervote/select/point_selectors.hpp"
+#include "intervote/thread_clock.hpp"
 #include "intervote/version.hpp"
 #include "intervote/vote/approval_voting.hpp"
 #include "intervote/vote/baldwin.hpp"

@@ -1,7 +1,9 @@
 #include "intervote/sim/config.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <string>
+#include <utility>
 
 #include "intervote/error.hpp"
 #include "intervote/io/json_input.hpp"
@@ -51,14 +53,53 @@ Cell read_cell(const json& j, const std::string& field) {
   return {coordinate("x"), coordinate("y")};
 }
 
+// One of a few names; an InputError listing them otherwise.
+template <class E>
+E read_choice(const json& j, const std::string& field,
+              std::initializer_list<std::pair<const char*, E>> choices) {
+  const std::string v = json_in::string(j, field);
+  std::string names;
+  for (const auto& [name, value] : choices) {
+    if (v == name) return value;
+    names += (names.empty() ? "" : ", ") + std::string(name);
+  }
+  throw InputError(field, "unknown value '" + v + "' (" + names + ")");
+}
+
 }  // namespace
+
+Cell SimConfig::start_cell() const {
+  switch (placement) {
+    case Placement::corners:
+      return start.value_or(Cell{0, 0});
+    case Placement::centre:
+      return {(width - 1) / 2 - kCentreDistance / 2, (height - 1) / 2};
+    case Placement::random:
+      break;
+  }
+  throw InputError("placement", "random: each run draws its start (sim/placement.hpp)");
+}
+
+Cell SimConfig::target_cell() const {
+  switch (placement) {
+    case Placement::corners:
+      return target.value_or(Cell{width - 1, height - 1});
+    case Placement::centre:
+      return {(width - 1) / 2 - kCentreDistance / 2 + kCentreDistance, (height - 1) / 2};
+    case Placement::random:
+      break;
+  }
+  throw InputError("placement", "random: each run draws its target (sim/placement.hpp)");
+}
 
 std::size_t SimConfig::obstacle_count() const {
   return static_cast<std::size_t>(std::llround(obstacle_share * static_cast<double>(cells(*this))));
 }
 
 std::size_t SimConfig::free_cells() const {
-  const std::size_t n = obstacle_count(), reserved = start_cell() == target_cell() ? 1 : 2;
+  const std::size_t n = obstacle_count(),
+                    reserved =
+                        placement != Placement::random && start_cell() == target_cell() ? 1 : 2;
   return cells(*this) >= n + reserved ? cells(*this) - n - reserved : 0;
 }
 
@@ -70,9 +111,34 @@ void validate(const SimConfig& c, const std::string& field) {
   check_range(c.obstacle_share, 0, 1, true, f("obstacle_share"), "must be in [0, 1)");
   if (c.obstacle_count() + 2 > cells(c))
     throw InputError(f("obstacle_share"), "leaves no cell for the start and the target");
-  check_cell(c, c.start_cell(), f("start"));
-  check_cell(c, c.target_cell(), f("target"));
-  if (c.start_cell() == c.target_cell()) throw InputError(f("target"), "is the start cell");
+  if (c.placement != Placement::corners) {
+    const char* name = c.placement == Placement::centre ? "centre" : "random";
+    if (c.start)
+      throw InputError(f("start"), std::string("not with placement ") + name +
+                                       ", which places the start (use placement corners)");
+    if (c.target)
+      throw InputError(f("target"), std::string("not with placement ") + name +
+                                        ", which places the target (use placement corners)");
+  }
+  if (c.placement == Placement::centre && c.width < kCentreDistance + 1)
+    throw InputError(f("placement"),
+                     "centre puts start and target " + std::to_string(kCentreDistance) +
+                         " cells apart: needs width >= " + std::to_string(kCentreDistance + 1));
+  if (c.placement_min_distance && c.placement != Placement::random)
+    throw InputError(f("placement_min_distance"), "only with placement random");
+  if (c.placement == Placement::random) {
+    const double d = c.placement_min_distance.value_or(kPlacementMinDistance),
+                 most = largest_distance(c);
+    if (!(d >= 0 && d <= most))
+      throw InputError(c.placement_min_distance ? f("placement_min_distance") : f("placement"),
+                       "the least distance between start and target (" + std::to_string(d) +
+                           ") must be in [0, " + std::to_string(most) +
+                           "], the largest distance between two cells' centres of this grid");
+  } else {
+    check_cell(c, c.start_cell(), f("start"));
+    check_cell(c, c.target_cell(), f("target"));
+    if (c.start_cell() == c.target_cell()) throw InputError(f("target"), "is the start cell");
+  }
   if (c.step_limit < 1 || c.step_limit > 1000000000)
     throw InputError(f("step_limit"), "must be in [1, 1e9]");
   if (!std::isfinite(c.speed_max) || c.speed_max <= 0)
@@ -93,17 +159,77 @@ void validate(const SimConfig& c, const std::string& field) {
   check_range(c.avoid_margin, 0, 90, true, f("avoid_margin"), "must be in [0, 90)");
 }
 
+double largest_distance(const SimConfig& c) {
+  if (c.edge == Edge::wrap) return std::hypot(c.width / 2, c.height / 2);
+  return std::hypot(c.width - 1, c.height - 1);
+}
+
+Vec2 offset(const SimConfig& c, Vec2 p, Vec2 q) {
+  Vec2 d{q.x - p.x, q.y - p.y};
+  if (c.edge == Edge::wrap) {
+    // The nearest image: at most half the grid along each axis.
+    const double w = c.width, h = c.height;
+    d.x -= w * std::round(d.x / w);
+    d.y -= h * std::round(d.y / h);
+  }
+  return d;
+}
+
+double goal_bearing(const SimConfig& c, Vec2 p, Cell target) {
+  const Vec2 d = offset(c, p, centre(target));
+  return bearing(p, {p.x + d.x, p.y + d.y});
+}
+
+std::string_view to_string(Edge e) {
+  switch (e) {
+    case Edge::invisible:
+      return "invisible";
+    case Edge::obstacle:
+      return "obstacle";
+    case Edge::wrap:
+      return "wrap";
+  }
+  return "?";
+}
+
+std::string_view to_string(Placement p) {
+  switch (p) {
+    case Placement::corners:
+      return "corners";
+    case Placement::centre:
+      return "centre";
+    case Placement::random:
+      return "random";
+  }
+  return "?";
+}
+
 Domain action_domain(const SimConfig& c) {
   return Domain({{"speed", 0, c.speed_max, false}, {"heading", 0, 360, true}});
 }
 
 SimConfig read_sim_config(const json& j, const std::string& field) {
-  json_in::expect_object(
-      j, field,
-      {"width", "height", "obstacle_share", "start", "target", "step_limit", "speed_max",
-       "perception_radius", "edge_as_obstacles", "wished_speed", "start_speed", "start_heading",
-       "goal_tolerance", "inertia_heading_tolerance", "inertia_speed_tolerance", "avoid_margin",
-       "avoid_speed"});
+  json_in::expect_object(j, field,
+                         {"width",
+                          "height",
+                          "obstacle_share",
+                          "start",
+                          "target",
+                          "step_limit",
+                          "speed_max",
+                          "perception_radius",
+                          "edge",
+                          "edge_as_obstacles",
+                          "placement",
+                          "placement_min_distance",
+                          "wished_speed",
+                          "start_speed",
+                          "start_heading",
+                          "goal_tolerance",
+                          "inertia_heading_tolerance",
+                          "inertia_speed_tolerance",
+                          "avoid_margin",
+                          "avoid_speed"});
   SimConfig c;
   auto f = [&](const char* key) { return member(field, key); };
   auto number = [&](const char* key, double& out) {
@@ -120,7 +246,21 @@ SimConfig read_sim_config(const json& j, const std::string& field) {
   number("speed_max", c.speed_max);
   number("perception_radius", c.perception_radius);
   if (j.contains("edge_as_obstacles"))
-    c.edge_as_obstacles = json_in::boolean(j["edge_as_obstacles"], f("edge_as_obstacles"));
+    throw InputError(f("edge_as_obstacles"),
+                     "replaced by \"edge\": \"obstacle\" (true) or \"invisible\" (false); "
+                     "\"wrap\" makes the grid a torus");
+  if (j.contains("edge"))
+    c.edge = read_choice<Edge>(
+        j["edge"], f("edge"),
+        {{"invisible", Edge::invisible}, {"obstacle", Edge::obstacle}, {"wrap", Edge::wrap}});
+  if (j.contains("placement"))
+    c.placement = read_choice<Placement>(j["placement"], f("placement"),
+                                         {{"corners", Placement::corners},
+                                          {"centre", Placement::centre},
+                                          {"random", Placement::random}});
+  if (j.contains("placement_min_distance"))
+    c.placement_min_distance =
+        json_in::number(j["placement_min_distance"], f("placement_min_distance"));
   number("wished_speed", c.wished_speed);
   if (j.contains("start_speed"))
     c.start_speed = json_in::number(j["start_speed"], f("start_speed"));
@@ -130,15 +270,10 @@ SimConfig read_sim_config(const json& j, const std::string& field) {
   number("inertia_heading_tolerance", c.inertia_heading_tolerance);
   number("inertia_speed_tolerance", c.inertia_speed_tolerance);
   number("avoid_margin", c.avoid_margin);
-  if (j.contains("avoid_speed")) {
-    const std::string v = json_in::string(j["avoid_speed"], f("avoid_speed"));
-    if (v == "current")
-      c.avoid_speed = AvoidSpeed::current;
-    else if (v == "wished")
-      c.avoid_speed = AvoidSpeed::wished;
-    else
-      throw InputError(f("avoid_speed"), "unknown value '" + v + "' (current, wished)");
-  }
+  if (j.contains("avoid_speed"))
+    c.avoid_speed =
+        read_choice<AvoidSpeed>(j["avoid_speed"], f("avoid_speed"),
+                                {{"current", AvoidSpeed::current}, {"wished", AvoidSpeed::wished}});
   validate(c, field);
   return c;
 }
@@ -149,16 +284,28 @@ nlohmann::ordered_json to_json(const SimConfig& c) {
   j["width"] = c.width;
   j["height"] = c.height;
   j["obstacle_share"] = c.obstacle_share;
-  j["start"] = cell(c.start_cell());
-  j["target"] = cell(c.target_cell());
+  const bool fixed = c.placement != Placement::random;
+  j["placement"] = to_string(c.placement);
+  // The fixed placements' cells are written as the corners' explicit start and target, which
+  // read back as the same cells.
+  if (fixed) {
+    if (c.placement == Placement::corners) {
+      j["start"] = cell(c.start_cell());
+      j["target"] = cell(c.target_cell());
+    }
+  } else {
+    j["placement_min_distance"] = c.placement_min_distance.value_or(kPlacementMinDistance);
+  }
   j["step_limit"] = c.step_limit;
   j["speed_max"] = c.speed_max;
   j["perception_radius"] = c.perception_radius;
-  j["edge_as_obstacles"] = c.edge_as_obstacles;
+  j["edge"] = to_string(c.edge);
   j["wished_speed"] = c.wished_speed;
   j["start_speed"] = c.start_speed.value_or(c.wished_speed);
-  j["start_heading"] =
-      c.start_heading.value_or(bearing(centre(c.start_cell()), centre(c.target_cell())));
+  // Absent with random placement and no start heading: each run heads toward its own target.
+  if (c.start_heading || fixed)
+    j["start_heading"] =
+        c.start_heading.value_or(goal_bearing(c, centre(c.start_cell()), c.target_cell()));
   j["goal_tolerance"] = c.goal_tolerance;
   j["inertia_heading_tolerance"] = c.inertia_heading_tolerance;
   j["inertia_speed_tolerance"] = c.inertia_speed_tolerance;

@@ -1,7 +1,5 @@
 #include "repeat.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 #include <bit>
 #include <charconv>
@@ -10,6 +8,7 @@
 #include <vector>
 
 #include "intervote/error.hpp"
+#include "intervote/thread_clock.hpp"
 
 namespace intervote::cli {
 
@@ -75,14 +74,6 @@ std::optional<std::string> first_agenda_difference(const std::vector<AgendaItem>
     if (!same_region(a[i].region, b[i].region)) return member(field, "region");
   }
   return std::nullopt;
-}
-
-// clock_gettime's thread clock: what this thread ran, not what the shared machine did.
-std::int64_t thread_cpu_ns() {
-  timespec t{};
-  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t) != 0)
-    throw Error("decide --repeat: the thread CPU clock is not available");
-  return std::int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec;
 }
 
 }  // namespace

@@ -15,7 +15,8 @@ SweepReport run_sweep(experiment::Store& store, const ExperimentSetup& setup,
     const std::int64_t id = store.open_experiment(world.parameters, setup.seed);
     const auto episode = [&](const experiment::Task& t, experiment::Trace* trace) {
       const sim::StepObserver observe = trace != nullptr ? experiment::trace_into(*trace) : nullptr;
-      return sim::run_episode(world.config, setup.method(t.method), t.rate, t.run, t.seed,
+      return sim::run_episode(world.config, setup.method(t.method), t.rate, t.run,
+                              sim::RunSeeds{t.world_seed, t.seed},
                               trace != nullptr ? &observe : nullptr);
     };
     try {

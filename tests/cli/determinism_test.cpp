@@ -91,8 +91,7 @@ std::vector<std::string> runs_rows(const std::string& csv) {
     std::stringstream l(line);
     std::string row, cell;
     for (std::size_t i = 0; std::getline(l, cell, ','); ++i)
-      if (i < names.size() && names[i].find("decision_us") == std::string::npos &&
-          names[i] != "experiment_id")
+      if (i < names.size() && names[i].rfind("decision_", 0) != 0 && names[i] != "experiment_id")
         row += cell + ",";
     rows.push_back(row);
   }

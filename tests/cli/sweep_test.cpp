@@ -68,8 +68,7 @@ std::vector<std::string> results(const std::string& csv, const std::string& worl
     if (!world.empty() && t[i][2] != world) continue;
     std::string row;
     for (std::size_t c = 0; c < t[0].size(); ++c)
-      if (t[0][c] != "experiment" && t[0][c] != "world" &&
-          t[0][c].find("decision_us") == std::string::npos)
+      if (t[0][c] != "experiment" && t[0][c] != "world" && t[0][c].rfind("decision_", 0) != 0)
         row += t[i][c] + ",";
     out.push_back(row);
   }
@@ -80,7 +79,7 @@ std::vector<std::string> results(const std::string& csv, const std::string& worl
 const char* kSweep = R"({
   "sim": {"width": 12, "height": 12, "step_limit": 60},
   "worlds": [{"name": "invisible-edge"},
-             {"name": "obstacle-edge", "sim": {"edge_as_obstacles": true}}],
+             {"name": "obstacle-edge", "sim": {"edge": "obstacle"}}],
   "methods": ["no-indiff-1", "median-after"], "rates": [5, 25], "runs": 2, "seed": 3})";
 
 TEST(CliSweep, WorldsRunAsExperimentsOfTheirOwn) {
@@ -109,13 +108,13 @@ TEST(CliSweep, WorldsRunAsExperimentsOfTheirOwn) {
   EXPECT_EQ(experiments[1][2], "invisible-edge");
   EXPECT_EQ(experiments[2][2], "obstacle-edge");
   const std::string records = slurp(csv + "/experiments.csv");
-  EXPECT_NE(records.find("\"\"edge_as_obstacles\"\":true"), std::string::npos) << records;
+  EXPECT_NE(records.find("\"\"edge\"\":\"\"obstacle\"\""), std::string::npos) << records;
   EXPECT_NE(records.find("\"\"width\"\":12"), std::string::npos) << records;
   ASSERT_EQ(results(csv + "/runs.csv", "").size(), 16u);
 
   // The second world alone (no "worlds"): the same runs, as its runs share the sweep's seeds.
   const Bounded one = run({"experiment", "-", "--db", alone}, R"({
-    "sim": {"width": 12, "height": 12, "step_limit": 60, "edge_as_obstacles": true},
+    "sim": {"width": 12, "height": 12, "step_limit": 60, "edge": "obstacle"},
     "methods": ["no-indiff-1", "median-after"], "rates": [5, 25], "runs": 2, "seed": 3})");
   ASSERT_EQ(one.status, 0) << one.err;
   ASSERT_EQ(run({"export", alone, "--csv", csv_alone}).status, 0);

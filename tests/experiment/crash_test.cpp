@@ -81,7 +81,8 @@ void expect_complete(Store& store, std::int64_t id, const std::vector<Task>& pla
   EXPECT_EQ(store.stored_runs(id), expected);
   const auto runs = store.runs(id);
   for (const sim::RunResult& r : runs) {
-    const Task task{r.method, r.rate, r.run, run_seed(1, r.method, r.rate, r.run)};
+    const Task task{r.method, r.rate, r.run, run_seed(1, r.method, r.rate, r.run),
+                    world_seed(1, r.rate, r.run)};
     Trace trace;
     EXPECT_TRUE(same_result(r, fake_result(task, &trace))) << r.method << ' ' << r.run;
     if (traced) {

@@ -21,7 +21,7 @@ grep -q "6 runs computed, 6 already stored" "$dir/whole.err" || fail "resume: $(
 
 # The summary: a header and one line per method and rate.
 [ "$(wc -l <"$dir/summary.txt")" -eq 5 ] || fail "summary: $(cat "$dir/summary.txt")"
-grep -q "^method .*success%.*steps.*locked%.*decision_us.*smoothness.*clearance" "$dir/summary.txt" ||
+grep -q "^method .*success%.*steps.*locked%.*cpu_us_median.*smoothness.*clearance" "$dir/summary.txt" ||
   fail "summary header"
 grep -q "^median-after *25 *3 " "$dir/summary.txt" || fail "summary: $(cat "$dir/summary.txt")"
 
@@ -31,14 +31,21 @@ import sqlite3, sys
 db = sqlite3.connect(sys.argv[1])
 assert db.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
 assert db.execute("SELECT COUNT(*) FROM experiments").fetchone()[0] == 1
-assert db.execute("PRAGMA user_version").fetchone()[0] == 2
+assert db.execute("PRAGMA user_version").fetchone()[0] == 3
 rows = db.execute("SELECT method, rate, run, steps, locked_no_action, locked_blocked, "
-                  "decision_us_mean, smoothness, clearance_min FROM runs").fetchall()
+                  "decision_us_mean, smoothness, clearance_min, decision_cpu_us_median, "
+                  "world_seed FROM runs").fetchall()
 assert len(rows) == 12, rows
 assert len({(m, r, i) for m, r, i, *_ in rows}) == 12, rows
-for m, r, i, steps, na, bl, us, smooth, clear in rows:
+# Both methods meet the same world at each (rate, run): six world seeds, each twice.
+worlds = {}
+for m, r, i, *rest in rows:
+    worlds.setdefault((r, i), set()).add(rest[-1])
+assert len(worlds) == 6 and all(len(w) == 1 for w in worlds.values()), worlds
+for m, r, i, steps, na, bl, us, smooth, clear, cpu, _ in rows:
     assert m in ("no-indiff-1", "median-after") and r in (5, 25) and i in (0, 1, 2), (m, r, i)
     assert 0 < steps <= 200 and 0 <= na + bl <= steps and us > 0, (m, r, i, steps, na, bl, us)
+    assert cpu > 0, (m, r, i, cpu)
     # The default world has 110 obstacles; these runs (seed 7) all move more than twice and pass
     # within 2 of an obstacle.
     assert smooth is not None and 0 <= smooth <= 180, (m, r, i, smooth)

@@ -54,7 +54,7 @@ std::string without_times(const std::string& csv) {
       cells.push_back(cell);
     if (timing.empty())
       for (const std::string& name : cells)
-        timing.push_back(name.rfind("decision_us", 0) == 0);
+        timing.push_back(name.rfind("decision_", 0) == 0);
     for (std::size_t i = 0; i < cells.size(); ++i)
       if (i >= timing.size() || !timing[i]) out += cells[i] + ',';
     out += '\n';
@@ -161,6 +161,7 @@ TEST(experiment_export, RunsCsvIsTidy) {
     r.rate = 12.5;
     r.run = 3;
     r.seed = 18446744073709551615ULL;
+    r.world_seed = 42;
     r.success = true;
     r.steps = 34;
     r.locked_no_action = 2;
@@ -168,12 +169,15 @@ TEST(experiment_export, RunsCsvIsTidy) {
     r.decision_us_mean = 120.25;
     r.decision_us_median = 100;
     r.decision_us_max = 1e6;
+    r.decision_cpu_us_mean = 110.5;
+    r.decision_cpu_us_median = 90;
+    r.decision_cpu_us_max = 2e5;
     r.agenda_mean = 0.1;
     r.agenda_max = 9;
     r.smoothness = 12.5;
     r.clearance_min = 0;  // 0 is a value, not NULL
-    Trace trace{{0, 1.5, 2, 1, std::nullopt, LockCause::none, 3, 4},
-                {1, 1.5, 2, std::nullopt, std::nullopt, LockCause::no_action, 2.5, 0}};
+    Trace trace{{0, 1.5, 2, 1, std::nullopt, LockCause::none, 3, 2.75, 4},
+                {1, 1.5, 2, std::nullopt, std::nullopt, LockCause::no_action, 2.5, 2, 0}};
     store.write_run(id, r, &trace);
     r.method = "b";
     r.success = false;
@@ -185,13 +189,14 @@ TEST(experiment_export, RunsCsvIsTidy) {
   ASSERT_EQ(files.size(), 3u);
   EXPECT_EQ(
       read(dir.file("csv") / "runs.csv"),
-      "experiment,experiment_seed,world,method,rate,run,seed,success,steps,locked_no_action,"
-      "locked_blocked,decision_us_mean,decision_us_median,decision_us_max,agenda_mean,"
-      "agenda_max,smoothness,clearance_min\n"
-      "1,5,\"edge, wrapped\",b,12.5,3,18446744073709551615,0,34,2,1,120.25,100,1e+06,0.1,9,,\n"
-      "1,5,\"edge, "
-      "wrapped\",\"odd,name\",12.5,3,18446744073709551615,1,34,2,1,120.25,100,1e+06,0.1,9,12.5,"
-      "0\n");
+      "experiment,experiment_seed,world,method,rate,run,seed,world_seed,success,steps,"
+      "locked_no_action,locked_blocked,decision_us_mean,decision_us_median,decision_us_max,"
+      "decision_cpu_us_mean,decision_cpu_us_median,decision_cpu_us_max,agenda_mean,agenda_max,"
+      "smoothness,clearance_min\n"
+      "1,5,\"edge, wrapped\",b,12.5,3,18446744073709551615,42,0,34,2,1,120.25,100,1e+06,110.5,90,"
+      "2e+05,0.1,9,,\n"
+      "1,5,\"edge, wrapped\",\"odd,name\",12.5,3,18446744073709551615,42,1,34,2,1,120.25,100,"
+      "1e+06,110.5,90,2e+05,0.1,9,12.5,0\n");
   const std::string experiments = read(dir.file("csv") / "experiments.csv");
   EXPECT_EQ(experiments.rfind(
                 "experiment,seed,world,version,host,date,parameters\n1,5,\"edge, wrapped\",", 0),
@@ -202,9 +207,10 @@ TEST(experiment_export, RunsCsvIsTidy) {
             std::string::npos)
       << experiments;
   EXPECT_EQ(read(dir.file("csv") / "steps.csv"),
-            "experiment,method,rate,run,step,x,y,speed,heading,lock,decision_us,agenda\n"
-            "1,\"odd,name\",12.5,3,0,1.5,2,1,,,3,4\n"
-            "1,\"odd,name\",12.5,3,1,1.5,2,,,no-action,2.5,0\n");
+            "experiment,method,rate,run,step,x,y,speed,heading,lock,decision_us,decision_cpu_us,"
+            "agenda\n"
+            "1,\"odd,name\",12.5,3,0,1.5,2,1,,,3,2.75,4\n"
+            "1,\"odd,name\",12.5,3,1,1.5,2,,,no-action,2.5,2,0\n");
   EXPECT_FALSE(std::filesystem::exists(dir.file("csv") / "runs.csv.partial"));
 }
 

@@ -20,7 +20,7 @@ run_mpi() { timeout 120 $mpi "$bin" experiment "$@"; }
 cat >"$dir/sweep.json" <<'EOF'
 {"sim": {"width": 12, "height": 12, "step_limit": 60},
  "worlds": [{"name": "invisible-edge"},
-            {"name": "obstacle-edge", "sim": {"edge_as_obstacles": true}}],
+            {"name": "obstacle-edge", "sim": {"edge": "obstacle"}}],
  "methods": ["no-indiff-1", "median-after"], "rates": [5, 25], "runs": 3, "seed": 5}
 EOF
 

@@ -183,7 +183,8 @@ TEST(experiment_summary, TableByMethodAndRate) {
     r.success = success;
     r.steps = steps;
     r.locked_blocked = locked;
-    r.decision_us_mean = us;
+    r.decision_us_mean = 1000 + us;  // wall time: not what the summary reports
+    r.decision_cpu_us_median = us;
     r.smoothness = smoothness;
     r.clearance_min = clearance;
     return r;
@@ -200,7 +201,7 @@ TEST(experiment_summary, TableByMethodAndRate) {
   EXPECT_DOUBLE_EQ(rows[0].success_pct, 50);
   EXPECT_DOUBLE_EQ(rows[0].mean_steps, 30);  // successful runs only
   EXPECT_DOUBLE_EQ(rows[0].locked_pct, (10.0 + 50.0) / 2);
-  EXPECT_DOUBLE_EQ(rows[0].decision_us, 15);
+  EXPECT_DOUBLE_EQ(rows[0].decision_cpu_us, 15);
   EXPECT_DOUBLE_EQ(rows[0].smoothness, 10);  // the runs that have one
   EXPECT_DOUBLE_EQ(rows[0].clearance, 0.375);
   EXPECT_EQ(rows[1].method, "b");
@@ -211,8 +212,8 @@ TEST(experiment_summary, TableByMethodAndRate) {
   EXPECT_EQ(rows[2].method, "a");
   EXPECT_EQ(
       format_summary(rows),
-      "method   rate  runs  success%      steps   locked%   decision_us smoothness clearance\n"
-      "b           5     2      50.0       30.0     30.00          15.0       10.0     0.375\n"
-      "b          10     1       0.0          -      0.00           2.0          -         -\n"
-      "a           5     1     100.0       40.0      0.00           1.0        3.0         -\n");
+      "method   rate  runs  success%      steps   locked%  cpu_us_median smoothness clearance\n"
+      "b           5     2      50.0       30.0     30.00           15.0       10.0     0.375\n"
+      "b          10     1       0.0          -      0.00            2.0          -         -\n"
+      "a           5     1     100.0       40.0      0.00            1.0        3.0         -\n");
 }

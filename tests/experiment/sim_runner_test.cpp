@@ -63,11 +63,11 @@ Episode real_episode(std::atomic<std::size_t>* calls = nullptr) {
   return [calls](const Task& t, Trace* trace) {
     if (calls) ++*calls;
     const sim::StepObserver observe = trace ? experiment::trace_into(*trace) : nullptr;
-    sim::RunResult r = sim::run_episode(kWorld, method(t.method), t.rate, t.run, t.seed,
-                                        trace ? &observe : nullptr);
+    sim::RunResult r = sim::run_episode(kWorld, method(t.method), t.rate, t.run,
+                                        {t.world_seed, t.seed}, trace ? &observe : nullptr);
     if (trace)
       for (StepRow& row : *trace)
-        row.decision_us = 0;  // wall-clock, compared nowhere
+        row.decision_us = row.decision_cpu_us = 0;  // times, compared nowhere
     return r;
   };
 }

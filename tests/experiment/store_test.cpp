@@ -216,7 +216,7 @@ TEST(experiment_store, RefusesTheOlderSchemaNamingBothVersions) {
   raw_sql(old, "PRAGMA user_version = 1");
   const std::string expected = "intervote results of schema version 1; this build reads version " +
                                std::to_string(kSchemaVersion);
-  EXPECT_EQ(kSchemaVersion, 2);
+  EXPECT_EQ(kSchemaVersion, 3);
   EXPECT_NE(open_error(old).find(expected), std::string::npos) << open_error(old);
   EXPECT_NE(open_error(old, Store::Access::read_only).find(expected), std::string::npos);
   try {
@@ -227,6 +227,13 @@ TEST(experiment_store, RefusesTheOlderSchemaNamingBothVersions) {
     EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(dir.file("merged.sqlite")));
+  // Version 2 (before shared worlds): the message says why it is not converted.
+  const auto v2 = dir.file("v2.sqlite");
+  { Store(v2).open_experiment(kParameters, 1); }
+  raw_sql(v2, "PRAGMA user_version = 2");
+  EXPECT_NE(open_error(v2).find("did not share worlds across methods; run the experiment again"),
+            std::string::npos)
+      << open_error(v2);
 }
 
 TEST(experiment_store, ReadOnlyStoreCannotWrite) {

@@ -57,6 +57,7 @@ inline sim::RunResult fake_result(const Task& task, Trace* trace) {
   r.rate = task.rate;
   r.run = task.run;
   r.seed = task.seed;
+  r.world_seed = task.world_seed;
   r.steps = 10 + draw(state) % 50;
   r.success = r.steps < 50;
   r.locked_no_action = draw(state) % (r.steps / 4 + 1);
@@ -68,6 +69,9 @@ inline sim::RunResult fake_result(const Task& task, Trace* trace) {
   r.decision_us_mean = 10.0 + calls++ % 7;
   r.decision_us_median = r.decision_us_mean - 1;
   r.decision_us_max = r.decision_us_mean * 3;
+  r.decision_cpu_us_mean = r.decision_us_mean / 2;
+  r.decision_cpu_us_median = r.decision_us_median / 2;
+  r.decision_cpu_us_max = r.decision_us_max / 2;
   if (trace) {
     for (std::size_t s = 0; s < r.steps; ++s) {
       StepRow row;
@@ -83,6 +87,7 @@ inline sim::RunResult fake_result(const Task& task, Trace* trace) {
                         : (s < r.locked_no_action + r.locked_blocked ? LockCause::blocked
                                                                      : LockCause::none);
       row.decision_us = 5.0;
+      row.decision_cpu_us = 4.5;
       row.agenda = s % 5;
       trace->push_back(row);
     }

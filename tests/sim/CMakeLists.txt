@@ -8,6 +8,7 @@ intervote_sim_test(test_sim_world world_test.cpp)
 intervote_sim_test(test_sim_config config_test.cpp)
 intervote_sim_test(test_sim_behaviors behaviors_test.cpp)
 intervote_sim_test(test_sim_episode episode_test.cpp)
+intervote_sim_test(test_sim_variants variants_test.cpp)
 if(TARGET intervote_nlopt)
   # The exact restriction, checked against plain geometry (and classified boxes).
   intervote_sim_test(test_sim_exact exact_restriction_test.cpp)

@@ -66,7 +66,7 @@ TEST(sim_config, ReadsEveryKeyAndRoundTrips) {
   const SimConfig c = read_sim_config(json::parse(R"({
     "width": 15, "height": 11, "obstacle_share": 0.2, "start": {"x": 1, "y": 2},
     "target": {"x": 13, "y": 9}, "step_limit": 150, "speed_max": 2.5, "perception_radius": 3,
-    "edge_as_obstacles": true, "wished_speed": 1.5, "start_speed": 0, "start_heading": 90,
+    "edge": "obstacle", "wished_speed": 1.5, "start_speed": 0, "start_heading": 90,
     "goal_tolerance": 0, "inertia_heading_tolerance": 2, "inertia_speed_tolerance": 0.2,
     "avoid_margin": 1, "avoid_speed": "current"})"));
   EXPECT_EQ(c.width, 15);
@@ -77,7 +77,7 @@ TEST(sim_config, ReadsEveryKeyAndRoundTrips) {
   EXPECT_EQ(c.step_limit, 150u);
   EXPECT_EQ(c.speed_max, 2.5);
   EXPECT_EQ(c.perception_radius, 3);
-  EXPECT_TRUE(c.edge_as_obstacles);
+  EXPECT_EQ(c.edge, intervote::sim::Edge::obstacle);
   EXPECT_EQ(c.wished_speed, 1.5);
   EXPECT_EQ(c.start_speed, 0.0);
   EXPECT_EQ(c.start_heading, 90.0);
@@ -88,6 +88,31 @@ TEST(sim_config, ReadsEveryKeyAndRoundTrips) {
   EXPECT_EQ(c.avoid_speed, intervote::sim::AvoidSpeed::current);
   EXPECT_EQ(to_json(read_sim_config(json(to_json(c)))), to_json(c));
   EXPECT_EQ(to_json(read_sim_config(json::object())), to_json(SimConfig{}));
+}
+
+TEST(sim_config, TheEdgeAndPlacementVariants) {
+  using intervote::sim::Cell;
+  // Centre: the middle row, 12 cells apart around the centre column (10 of 0..20).
+  const SimConfig centre = read_sim_config(json::parse(R"({"placement": "centre"})"));
+  EXPECT_EQ(centre.start_cell(), (Cell{4, 10}));
+  EXPECT_EQ(centre.target_cell(), (Cell{16, 10}));
+  const SimConfig odd = read_sim_config(json::parse(R"({"placement": "centre", "width": 14,
+                                                        "height": 6})"));
+  EXPECT_EQ(odd.start_cell(), (Cell{0, 2}));
+  EXPECT_EQ(odd.target_cell(), (Cell{12, 2}));
+  // Random: no fixed cells; the default least distance is written out.
+  const SimConfig random = read_sim_config(json::parse(R"({"placement": "random",
+                                                           "edge": "wrap"})"));
+  EXPECT_EQ(random.edge, intervote::sim::Edge::wrap);
+  EXPECT_THROW((void)random.start_cell(), InputError);
+  const auto j = to_json(random);
+  EXPECT_EQ(j["placement_min_distance"], 12.0);
+  EXPECT_FALSE(j.contains("start"));
+  EXPECT_FALSE(j.contains("start_heading"));
+  EXPECT_EQ(to_json(read_sim_config(json(j))), j);
+  EXPECT_EQ(to_json(read_sim_config(json(to_json(centre)))), to_json(centre));
+  EXPECT_EQ(to_json(SimConfig{})["edge"], "invisible");
+  EXPECT_EQ(to_json(SimConfig{})["placement"], "corners");
 }
 
 TEST(sim_config, ErrorsNameTheField) {
@@ -109,7 +134,22 @@ TEST(sim_config, ErrorsNameTheField) {
   EXPECT_EQ(config_error(R"({"start_speed": -1})"), "start_speed");
   EXPECT_EQ(config_error(R"({"start_heading": 360})"), "start_heading");
   EXPECT_EQ(config_error(R"({"perception_radius": -1})"), "perception_radius");
-  EXPECT_EQ(config_error(R"({"edge_as_obstacles": 1})"), "edge_as_obstacles");
+  EXPECT_EQ(config_error(R"({"edge_as_obstacles": true})"), "edge_as_obstacles");
+  EXPECT_EQ(config_error(R"({"edge": "torus"})"), "edge");
+  EXPECT_EQ(config_error(R"({"edge": true})"), "edge");
+  EXPECT_EQ(config_error(R"({"placement": "middle"})"), "placement");
+  EXPECT_EQ(config_error(R"({"placement": "centre", "start": {"x": 1, "y": 1}})"), "start");
+  EXPECT_EQ(config_error(R"({"placement": "random", "target": {"x": 1, "y": 1}})"), "target");
+  EXPECT_EQ(config_error(R"({"placement_min_distance": 5})"), "placement_min_distance");
+  EXPECT_EQ(config_error(R"({"placement": "random", "placement_min_distance": -1})"),
+            "placement_min_distance");
+  // The corners of a 21 × 21 grid are 20√2 = 28.28 apart; across wrapping edges at most 10√2.
+  EXPECT_EQ(config_error(R"({"placement": "random", "placement_min_distance": 28.3})"),
+            "placement_min_distance");
+  EXPECT_EQ(config_error(R"({"placement": "random", "placement_min_distance": 14.2, )"
+                         R"("edge": "wrap"})"),
+            "placement_min_distance");
+  EXPECT_EQ(config_error(R"({"placement": "centre", "width": 12})"), "placement");
   EXPECT_EQ(config_error(R"({"goal_tolerance": 180})"), "goal_tolerance");
   EXPECT_EQ(config_error(R"({"avoid_margin": 90})"), "avoid_margin");
   EXPECT_EQ(config_error(R"({"avoid_speed": "max"})"), "avoid_speed");

@@ -46,7 +46,7 @@ TEST(sim_episode, NoActionWhenEveryDiscreteAlternativeHitsAnObstacle) {
   // Speed 1: every heading at speed 1 ends in (or passes over) a neighbour; the four orthogonal
   // sectors cover the circle from a near distance of 0.5, so each discrete alternative (all at
   // speed 1) is removed.
-  Episode e(small(5, 5, {4, 4}), method_by_name("no-indiff-1"), 0, 1, surrounded());
+  Episode e(small(5, 5, {4, 4}), method_by_name("no-indiff-1"), 0, {1, 1}, surrounded());
   e.place_agent({{2.5, 2.5}, 1, 0});
   const auto rec = e.step();
   EXPECT_EQ(rec.lock, Lock::no_action);
@@ -65,7 +65,7 @@ TEST(sim_episode, IntervalsKeepTheSlowMovesAndDoNotLock) {
   // The same situation with intervals: AvoidObstacle's [0, 1] keeps the speeds below 0.5.
   for (const char* name : {"median-before", "median-after", "one-of-result"}) {
     SCOPED_TRACE(name);
-    Episode e(small(5, 5, {4, 4}), method_by_name(name), 0, 1, surrounded());
+    Episode e(small(5, 5, {4, 4}), method_by_name(name), 0, {1, 1}, surrounded());
     e.place_agent({{2.5, 2.5}, 1, 0});
     const auto rec = e.step();
     ASSERT_EQ(rec.lock, Lock::none);
@@ -79,7 +79,7 @@ TEST(sim_episode, OffTheGridIsBlocked) {
   // No obstacles; heading 180 at speed 1 from (0.5, 0.5). GoFast (heading replaced by the current
   // one) and Inertia both propose (1, 180), TowardGoal (1, 45): Inverse Borda gives 5.5, 7, 5.5,
   // so (1, 180) wins and would end at y = -0.5.
-  Episode e(small(5, 5, {4, 4}), method_by_name("no-indiff-1"), 0, 1);
+  Episode e(small(5, 5, {4, 4}), method_by_name("no-indiff-1"), 0, {1, 1});
   e.place_agent({{0.5, 0.5}, 1, 180});
   const auto rec = e.step();
   ASSERT_TRUE(rec.action.has_value());
@@ -92,8 +92,8 @@ TEST(sim_episode, OffTheGridIsBlocked) {
 
   // With the edge perceived as obstacles, the move is forbidden and the agent moves.
   SimConfig edge = small(5, 5, {4, 4});
-  edge.edge_as_obstacles = true;
-  Episode f(edge, method_by_name("no-indiff-1"), 0, 1);
+  edge.edge = intervote::sim::Edge::obstacle;
+  Episode f(edge, method_by_name("no-indiff-1"), 0, {1, 1});
   f.place_agent({{0.5, 0.5}, 1, 180});
   const auto moved = f.step();
   EXPECT_EQ(moved.lock, Lock::none);
@@ -107,7 +107,7 @@ TEST(sim_episode, UnperceivedObstacleBlocks) {
   SimConfig c = small(5, 2, {4, 0});
   c.perception_radius = 0;
   c.start_heading = 90;
-  Episode e(c, method_by_name("median-after"), 0, 1, World(5, 2, {4, 0}, {{1, 0}}));
+  Episode e(c, method_by_name("median-after"), 0, {1, 1}, World(5, 2, {4, 0}, {{1, 0}}));
   const auto rec = e.step();
   EXPECT_EQ(rec.perceived, 0u);
   EXPECT_EQ(rec.lock, Lock::blocked);
@@ -123,7 +123,7 @@ TEST(sim_episode, StraightCorridorReachesTheTargetInFourSteps) {
   for (const char* name :
        {"no-indiff-1", "no-indiff-2", "product", "median-before", "median-after"}) {
     SCOPED_TRACE(name);
-    const RunResult r = intervote::sim::run_episode(c, method_by_name(name), 0, 3, 99);
+    const RunResult r = intervote::sim::run_episode(c, method_by_name(name), 0, 3, {99, 99});
     EXPECT_TRUE(r.success);
     EXPECT_EQ(r.steps, 4u);
     EXPECT_EQ(r.locked(), 0u);
@@ -158,7 +158,7 @@ TEST(sim_episode, ClearanceAndSmoothnessOfAStraightRun) {
   c.perception_radius = 0;
   c.start_heading = 90;
   const World world(5, 2, {4, 0}, {{2, 1}});
-  Episode e(c, method_by_name("median-after"), 0, 1, world);
+  Episode e(c, method_by_name("median-after"), 0, {1, 1}, world);
   std::vector<double> clearance;
   while (!e.done())
     clearance.push_back(e.step().clearance);
@@ -177,7 +177,7 @@ TEST(sim_episode, ClearanceAndSmoothnessOfAStraightRun) {
   SimConfig one = small(5, 1, {4, 0});
   one.start = Cell{3, 0};
   const RunResult short_run =
-      intervote::sim::run_episode(one, method_by_name("median-after"), 0, 0, 1);
+      intervote::sim::run_episode(one, method_by_name("median-after"), 0, 0, {1, 1});
   EXPECT_EQ(short_run.steps, 1u);
   EXPECT_FALSE(short_run.smoothness.has_value());
   EXPECT_FALSE(short_run.clearance_min.has_value());
@@ -189,7 +189,7 @@ TEST(sim_episode, ALockedStepIsNoMoveButCountsForClearance) {
   // sqrt(0.5)); every step counts, locked or not.
   SimConfig c = small(5, 5, {4, 4});
   c.step_limit = 3;
-  Episode e(c, method_by_name("no-indiff-1"), 0, 1, surrounded());
+  Episode e(c, method_by_name("no-indiff-1"), 0, {1, 1}, surrounded());
   e.place_agent({{2.5, 2.5}, 1, 0});
   while (!e.done())
     EXPECT_EQ(e.step().lock, Lock::no_action);
@@ -218,7 +218,7 @@ TEST(sim_episode, ObserverSeesEveryStep) {
     least = std::min(least, here);
   };
   const RunResult r =
-      intervote::sim::run_episode(c, method_by_name("no-indiff-2"), 25, 0, 5, &observe);
+      intervote::sim::run_episode(c, method_by_name("no-indiff-2"), 25, 0, {5, 5}, &observe);
   ASSERT_EQ(trace.size(), r.steps);
   std::size_t no_action = 0, blocked = 0, agenda_max = 0;
   for (std::size_t i = 0; i < trace.size(); ++i) {
@@ -274,8 +274,8 @@ TEST(sim_episode, SameSeedSameRun) {
       std::vector<intervote::sim::Vec2> path_a, path_b;
       const intervote::sim::StepObserver a = [&](const auto& r) { path_a.push_back(r.position); };
       const intervote::sim::StepObserver b = [&](const auto& r) { path_b.push_back(r.position); };
-      expect_same_run(intervote::sim::run_episode(c, m, 15, 7, seed, &a),
-                      intervote::sim::run_episode(c, m, 15, 7, seed, &b));
+      expect_same_run(intervote::sim::run_episode(c, m, 15, 7, {seed, seed}, &a),
+                      intervote::sim::run_episode(c, m, 15, 7, {seed, seed}, &b));
       ASSERT_EQ(path_a.size(), path_b.size());
       for (std::size_t i = 0; i < path_a.size(); ++i) {
         ASSERT_EQ(path_a[i].x, path_b[i].x);
@@ -284,8 +284,8 @@ TEST(sim_episode, SameSeedSameRun) {
     }
   }
   // The seed does matter: different seeds, different worlds.
-  EXPECT_NE(Episode(c, method_by_name("product"), 5, 1).world().obstacles(),
-            Episode(c, method_by_name("product"), 5, 2).world().obstacles());
+  EXPECT_NE(Episode(c, method_by_name("product"), 5, {1, 1}).world().obstacles(),
+            Episode(c, method_by_name("product"), 5, {2, 2}).world().obstacles());
 }
 
 TEST(sim_episode, DefaultEpisodeOfEveryMethodRunsToTheEnd) {
@@ -293,7 +293,7 @@ TEST(sim_episode, DefaultEpisodeOfEveryMethodRunsToTheEnd) {
   for (const std::string& name : intervote::sim::builtin_method_names()) {
     SCOPED_TRACE(name);
     if (!intervote::sim::available(method_by_name(name))) continue;  // a build without NLopt
-    const RunResult r = intervote::sim::run_episode(c, method_by_name(name), 15, 4, 2024);
+    const RunResult r = intervote::sim::run_episode(c, method_by_name(name), 15, 4, {2024, 2024});
     EXPECT_EQ(r.method, name);
     EXPECT_EQ(r.rate, 15);
     EXPECT_EQ(r.run, 4u);
@@ -320,27 +320,27 @@ TEST(sim_episode, RejectsBadInput) {
   const SimConfig c;
   const Method m = method_by_name("product");
   try {
-    const Episode episode(c, m, 101, 1);
+    const Episode episode(c, m, 101, {1, 1});
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "rate");
   }
   SimConfig bad;
   bad.width = 0;
-  EXPECT_THROW(Episode(bad, m, 5, 1), InputError);
+  EXPECT_THROW(Episode(bad, m, 5, {1, 1}), InputError);
   // A rate that moves more obstacles than there are free cells.
   SimConfig crowded;
   crowded.obstacle_share = 0.6;
   try {
-    const Episode episode(crowded, m, 100, 1);
+    const Episode episode(crowded, m, 100, {1, 1});
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "rate");
   }
-  Episode e(small(5, 5, {4, 4}), m, 0, 1, surrounded());
+  Episode e(small(5, 5, {4, 4}), m, 0, {1, 1}, surrounded());
   EXPECT_THROW(e.place_agent({{1.5, 1.5}, 1, 0}), InputError);  // onto an obstacle
   EXPECT_THROW(e.place_agent({{2.5, 2.5}, 4, 0}), InputError);  // above speed_max
-  EXPECT_THROW(Episode(small(6, 5, {4, 4}), m, 0, 1, surrounded()), InputError);  // size
+  EXPECT_THROW(Episode(small(6, 5, {4, 4}), m, 0, {1, 1}, surrounded()), InputError);  // size
 }
 
 }  // namespace

@@ -76,8 +76,8 @@ TEST(sim_selectors, ConsensusDecidesEveryStepOfAnEpisode) {
   const intervote::sim::StepObserver count = [&](const intervote::sim::StepRecord& r) {
     moves += r.lock == intervote::sim::Lock::none;
   };
-  const auto a = intervote::sim::run_episode(c, m, 15, 0, 7, &count);
-  const auto b = intervote::sim::run_episode(c, m, 15, 0, 7);
+  const auto a = intervote::sim::run_episode(c, m, 15, 0, {7, 7}, &count);
+  const auto b = intervote::sim::run_episode(c, m, 15, 0, {7, 7});
   EXPECT_GT(moves, 0u);
   EXPECT_EQ(a.locked_no_action, 0u);  // the box restrictions always leave a region
   // Deterministic, the new metrics included.

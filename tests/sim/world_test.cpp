@@ -12,6 +12,7 @@
 #include "intervote/random.hpp"
 #include "intervote/sim/config.hpp"
 #include "intervote/sim/episode.hpp"
+#include "intervote/sim/placement.hpp"
 #include "intervote/sim/world.hpp"
 
 namespace {
@@ -133,7 +134,7 @@ TEST(sim_world, RandomWorldKeepsStartAndTargetFree) {
   EXPECT_EQ(config.obstacle_count(), 110u);
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     Rng rng(seed);
-    const World w = World::random(config, rng);
+    const World w = World::random(config, {config.start_cell(), config.target_cell()}, rng);
     EXPECT_EQ(w.obstacles().size(), 110u);
     EXPECT_EQ(as_set(w.obstacles()).size(), 110u);
     EXPECT_FALSE(w.obstacle({0, 0}));
@@ -144,7 +145,7 @@ TEST(sim_world, RandomWorldKeepsStartAndTargetFree) {
 TEST(sim_world, ChangeMovesExactlyTheStatedNumberNeverOntoAgentOrTarget) {
   const intervote::sim::SimConfig config;
   Rng rng(7);
-  World w = World::random(config, rng);
+  World w = World::random(config, {config.start_cell(), config.target_cell()}, rng);
   for (double rate : {5.0, 10.0, 15.0, 20.0, 25.0}) {
     const std::size_t k = intervote::sim::moving_obstacles(rate, w.obstacles().size());
     for (int step = 0; step < 200; ++step) {
@@ -153,7 +154,7 @@ TEST(sim_world, ChangeMovesExactlyTheStatedNumberNeverOntoAgentOrTarget) {
       while (w.obstacle(agent) || agent == w.target())
         agent = {static_cast<int>(rng.index(21)), static_cast<int>(rng.index(21))};
       const auto before = as_set(w.obstacles());
-      w.change(k, agent, rng);
+      w.change(k, agent, rng.next());
       const auto after = as_set(w.obstacles());
       ASSERT_EQ(after.size(), 110u);
       ASSERT_EQ(w.obstacles().size(), 110u);
@@ -176,13 +177,13 @@ TEST(sim_world, ChangeHasOnlyTheCellsLeftToGoTo) {
   // 4 × 1: the agent at 0, an obstacle at 1, the target at 3: the only free cell is 2.
   World w(4, 1, {3, 0}, {{1, 0}});
   Rng rng(1);
-  w.change(1, {0, 0}, rng);
+  w.change(1, {0, 0}, 1);
   ASSERT_EQ(w.obstacles().size(), 1u);
   EXPECT_EQ(w.obstacles()[0], (Cell{2, 0}));
   // 3 × 1: no cell to go to at all.
   World full(3, 1, {2, 0}, {{1, 0}});
-  EXPECT_THROW(full.change(1, {0, 0}, rng), InputError);
-  EXPECT_THROW(w.change(2, {0, 0}, rng), InputError);  // more than the obstacles
+  EXPECT_THROW(full.change(1, {0, 0}, 1), InputError);
+  EXPECT_THROW(w.change(2, {0, 0}, 1), InputError);  // more than the obstacles
 }
 
 }  // namespace

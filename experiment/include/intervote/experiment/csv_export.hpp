@@ -13,14 +13,15 @@ namespace intervote::experiment {
 // in.
 
 // One row per run: experiment, experiment_seed, world (world_name: empty outside a sweep), method,
-// rate, run, seed, success (0/1), steps, locked_no_action, locked_blocked, decision_us_mean,
-// decision_us_median, decision_us_max, agenda_mean, agenda_max, smoothness, clearance_min (these
-// two empty when NULL).
+// rate, run, seed, world_seed, success (0/1), steps, locked_no_action, locked_blocked,
+// decision_us_mean, decision_us_median, decision_us_max, decision_cpu_us_mean,
+// decision_cpu_us_median, decision_cpu_us_max, agenda_mean, agenda_max, smoothness,
+// clearance_min (these two empty when NULL).
 void write_runs_csv(const Store& store, std::ostream& out);
 // One row per experiment: experiment, seed, world, version, host, date, parameters (JSON).
 void write_experiments_csv(const Store& store, std::ostream& out);
 // One row per traced step: experiment, method, rate, run, step, x, y, speed, heading, lock,
-// decision_us, agenda (speed, heading and lock empty when NULL).
+// decision_us, decision_cpu_us, agenda (speed, heading and lock empty when NULL).
 void write_steps_csv(const Store& store, std::ostream& out);
 
 // Writes runs.csv and experiments.csv, and steps.csv when a trace is stored, into directory

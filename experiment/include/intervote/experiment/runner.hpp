@@ -17,9 +17,9 @@
 namespace intervote::experiment {
 
 // Computes one run. Called from several threads at once, so it must be safe to call concurrently,
-// and its result (decision times aside) must be a function of the task alone — its seed above all —
-// for results to be the same for any job count and shard. It fills `trace` when given one
-// (RunnerOptions::trace). Its result's method, rate, run and seed must be the task's.
+// and its result (decision times aside) must be a function of the task alone — its seeds above all
+// — for results to be the same for any job count and shard. It fills `trace` when given one
+// (RunnerOptions::trace). Its result's method, rate, run, seed and world seed must be the task's.
 using Episode = std::function<sim::RunResult(const Task& task, Trace* trace)>;
 
 struct RunnerOptions {

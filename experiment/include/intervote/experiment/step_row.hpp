@@ -27,8 +27,9 @@ struct StepRow {
   std::optional<double> speed;    // the chosen action; none (NULL) when there is none
   std::optional<double> heading;  // degrees in [0, 360); none (NULL) when there is none
   LockCause lock = LockCause::none;
-  double decision_us = 0;  // wall time of the decision, microseconds
-  std::size_t agenda = 0;  // alternatives voted on
+  double decision_us = 0;      // wall time of the decision, microseconds
+  double decision_cpu_us = 0;  // its thread CPU time, microseconds
+  std::size_t agenda = 0;      // alternatives voted on
 
   bool operator==(const StepRow&) const = default;
 };

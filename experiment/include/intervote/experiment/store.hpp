@@ -21,8 +21,10 @@
 namespace intervote::experiment {
 
 // The results schema this build writes and reads (PRAGMA user_version). Version 2 added the
-// runs' smoothness and clearance_min; a file of another version is refused, never converted.
-inline constexpr int kSchemaVersion = 2;
+// runs' smoothness and clearance_min; version 3 the world seed (worlds shared across methods)
+// and the decisions' CPU times. A file of another version is refused, never converted (its
+// runs did not share worlds, so they cannot be completed or compared with new ones).
+inline constexpr int kSchemaVersion = 3;
 // PRAGMA application_id of an intervote results database ("IVTE").
 inline constexpr std::int32_t kApplicationId = 0x49565445;
 

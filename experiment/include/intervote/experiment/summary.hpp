@@ -17,7 +17,8 @@ struct SummaryRow {
   double success_pct = 0;  // runs that reached the target, %
   double mean_steps = 0;   // mean steps to the target over the successful runs (NaN: none)
   double locked_pct = 0;   // mean over runs of 100 * locked steps / steps
-  double decision_us = 0;  // mean over runs of the run's mean decision time, microseconds
+  // Mean over runs of the run's median decision thread CPU time, microseconds.
+  double decision_cpu_us = 0;
   // Means over the runs that have one (NaN: none): smoothness, degrees per move; clearance_min.
   double smoothness = 0;
   double clearance = 0;

@@ -19,6 +19,7 @@ inline StepRow step_row(const sim::StepRecord& s) {
              : s.lock == sim::Lock::blocked ? LockCause::blocked
                                             : LockCause::none;
   row.decision_us = s.decision_us;
+  row.decision_cpu_us = s.decision_cpu_us;
   row.agenda = s.agenda;
   return row;
 }

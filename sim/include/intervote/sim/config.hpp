@@ -2,6 +2,8 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -19,14 +21,29 @@ namespace intervote::sim {
 // good (every behaviour but GoFast then proposes speed 0); the default lets it start again.
 enum class AvoidSpeed { current, wished };
 
+// What lies beyond the grid's edge: nothing the agent sees (a move off the grid is a blocked
+// step), obstacles it perceives (an AvoidObstacle per off-grid cell within its radius), or the
+// grid again (a torus, NetLogo's default world: moves, perception, distances and the bearing to
+// the target wrap around).
+enum class Edge { invisible, obstacle, wrap };
+// Where the start and the target are: opposite corners, (0, 0) and (width-1, height-1); the
+// middle row, 12 cells apart around the centre; or drawn per run from the world's stream, at
+// least placement_min_distance apart (centre to centre).
+enum class Placement { corners, centre, random };
+
 struct SimConfig {
   // The world: width × height unit patches, a constant share of them obstacles.
   int width = 21;
   int height = 21;
   double obstacle_share = 0.25;  // of all cells: round(share × width × height) obstacles
-  // Start and target cells; absent: opposite corners, (0, 0) and (width-1, height-1).
+  // Start and target: by placement; with corners, start and target (when given) replace the
+  // corner cells.
+  Placement placement = Placement::corners;
   std::optional<Cell> start;
   std::optional<Cell> target;
+  // Placement::random only: the least distance between the start's and the target's centres
+  // (absent: kPlacementMinDistance).
+  std::optional<double> placement_min_distance;
   std::size_t step_limit = 200;
 
   // The agent: speed in [0, speed_max], heading in [0, 360), perception within a radius of its
@@ -34,9 +51,7 @@ struct SimConfig {
   // NetLogo's in-radius).
   double speed_max = 3;
   double perception_radius = 2;
-  // Cells off the grid within the radius are perceived as obstacles (an AvoidObstacle each).
-  // Off: the edge is invisible and a move off the grid is a blocked step.
-  bool edge_as_obstacles = false;
+  Edge edge = Edge::invisible;
   double wished_speed = 1;              // GoFast's speed
   std::optional<double> start_speed;    // absent: the wished speed
   std::optional<double> start_heading;  // absent: toward the target
@@ -53,18 +68,35 @@ struct SimConfig {
   double avoid_margin = 5;
   AvoidSpeed avoid_speed = AvoidSpeed::wished;
 
-  // Resolved start and target cells.
-  Cell start_cell() const { return start.value_or(Cell{0, 0}); }
-  Cell target_cell() const { return target.value_or(Cell{width - 1, height - 1}); }
+  // The start and target cells of a fixed placement (corners, centre); throws InputError
+  // ("placement") for Placement::random, whose cells each run draws (sim/placement.hpp).
+  Cell start_cell() const;
+  Cell target_cell() const;
   // The number of obstacle cells, round(obstacle_share × width × height).
   std::size_t obstacle_count() const;
   // Cells neither obstacle, nor start nor target: where obstacles may move to.
   std::size_t free_cells() const;
 };
 
+// The distance between start and target that Placement::random keeps by default: the centre
+// placement's, so the two differ only in where the pair lies.
+inline constexpr double kPlacementMinDistance = 12;
+// The centre placement's distance between start and target, in cells along the middle row.
+inline constexpr int kCentreDistance = 12;
+
 // Checks every field; throws InputError naming the first bad one ("width", "start.x", ...),
 // prefixed by `field` when given ("sim.width").
 void validate(const SimConfig& c, const std::string& field = "");
+
+std::string_view to_string(Edge e);
+std::string_view to_string(Placement p);
+
+// The offset q - p, or with Edge::wrap that of q's nearest image across the edges.
+Vec2 offset(const SimConfig& c, Vec2 p, Vec2 q);
+// The heading from p toward the target's centre (its nearest image when the edge wraps).
+double goal_bearing(const SimConfig& c, Vec2 p, Cell target);
+// The largest distance between two cells' centres on this grid (across the edges with wrap).
+double largest_distance(const SimConfig& c);
 
 // The action domain: speed [0, speed_max] (linear), heading [0, 360) (circular).
 Domain action_domain(const SimConfig& c);
