@@ -117,7 +117,7 @@ void bm_stage(benchmark::State& state, const std::string& method, Stage stage) {
     w.proposed = iv::propose(dom, r.behaviors, o.alternatives, o.indifference, r.current);
     iv::restrict_candidates(domain, w.proposed.candidates, r.behaviors, o.agenda_cap, w.restricted,
                             w.vetoes);
-    w.agenda = iv::summarise(domain, o, w.proposed, w.restricted, r.behaviors, summary);
+    w.agenda = iv::summarise(domain, o, w.proposed, w.restricted, r.behaviors, r.current, summary);
     iv::elicit(dom, o.preference, w.proposed, w.agenda, w.measures, w.ballots);
     iv::Rng rng(r.seed);
     w.vote = iv::aggregate(*rule, o.vote, w.agenda, r.behaviors.size(), w.ballots, w.measures,
@@ -150,7 +150,7 @@ void bm_stage(benchmark::State& state, const std::string& method, Stage stage) {
         break;
       case Stage::summarise: {
         std::vector<iv::AgendaItem> agenda =
-            iv::summarise(domain, o, w.proposed, w.restricted, r.behaviors, summary);
+            iv::summarise(domain, o, w.proposed, w.restricted, r.behaviors, r.current, summary);
         benchmark::DoNotOptimize(agenda);
         break;
       }

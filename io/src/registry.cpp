@@ -274,10 +274,14 @@ void add_selectors(Catalogue<SelectorEntry>& c) {
            "standard deviation as a fraction of each component's width"},
           {"budget", std::int64_t{NormalCurrentSelector::kDefaultBudget},
            "draws outside the region rejected before falling back to the current action, in [1, "
-           "1e9]"}},
+           "1e9]"},
+          {"centre", std::string("point"),
+           "point: normal around the current action when the region holds it (the paper); "
+           "component: around each component's current value that the region's hull holds "
+           "there, uniform on the other components"}},
          [](const Parameters& p) {
-           return std::make_shared<const NormalCurrentSelector>(p.number("sigma"),
-                                                                p.integer("budget"));
+           return std::make_shared<const NormalCurrentSelector>(
+               p.number("sigma"), p.integer("budget"), p.text("centre"));
          }});
   c.add({"closest-current",
          "the region's point nearest the current action (the median without one)",

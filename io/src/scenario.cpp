@@ -100,6 +100,9 @@ Options ScenarioReader::read_options(const json& j, const std::string& field, Op
   if (j.contains("indifference"))
     o.indifference = parse_indifference(text("indifference"), f("indifference"));
   if (j.contains("before")) o.before = parse_before_vote(text("before"), f("before"));
+  if (j.contains("median_whole_circle"))
+    o.median_whole_circle =
+        parse_whole_circle_median(text("median_whole_circle"), f("median_whole_circle"));
   if (j.contains("split")) o.split = parse_split(text("split"), f("split"));
   if (j.contains("fallback")) o.fallback = json_in::boolean(j["fallback"], f("fallback"));
   const Registry& r = *registry_;
@@ -165,10 +168,10 @@ Scenario ScenarioReader::parse(std::string_view text) const {
 }
 
 Scenario ScenarioReader::read(const json& j) const {
-  json_in::expect_object(
-      j, "",
-      {"domain", "current", "behaviors", "preference", "vote", "select", "split", "method",
-       "alternatives", "indifference", "before", "agenda_cap", "fallback", "baseline"});
+  json_in::expect_object(j, "",
+                         {"domain", "current", "behaviors", "preference", "vote", "select", "split",
+                          "method", "alternatives", "indifference", "before", "median_whole_circle",
+                          "agenda_cap", "fallback", "baseline"});
   Scenario s;
   if (!j.contains("domain")) throw InputError("domain", "is required");
   s.domain = read_domain(j["domain"], "domain");

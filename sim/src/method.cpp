@@ -135,10 +135,10 @@ namespace {
 Method read_simulator_method(const json& j, const std::string& field,
                              const ScenarioReader& reader) {
   if (j.is_string()) return method_by_name(j.get<std::string>(), field);
-  json_in::expect_object(
-      j, field,
-      {"name", "preset", "restriction", "avoid", "alternatives", "indifference", "before", "split",
-       "fallback", "baseline", "agenda_cap", "preference", "vote", "select"});
+  json_in::expect_object(j, field,
+                         {"name", "preset", "restriction", "avoid", "alternatives", "indifference",
+                          "before", "split", "fallback", "baseline", "agenda_cap", "preference",
+                          "vote", "select", "median_whole_circle"});
   auto f = [&](const char* key) { return member(field, key); };
   if (!j.contains("name")) throw InputError(f("name"), "is required");
   const std::string name = json_in::string(j["name"], f("name"));
@@ -249,6 +249,7 @@ nlohmann::ordered_json to_json(const Method& m) {
   j["alternatives"] = to_string(o.alternatives);
   j["indifference"] = to_string(o.indifference);
   j["before"] = to_string(o.before);
+  j["median_whole_circle"] = to_string(o.median_whole_circle);
   j["split"] = to_string(o.split);
   j["fallback"] = o.fallback;
   j["baseline"] = baseline_json(o.baseline.get());

@@ -110,7 +110,8 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
   // 2. restrict
   restrict_candidates(domain_, proposed.candidates, behaviors, cap, ws.restricted, out.vetoes);
   // 3. summarise
-  out.agenda = summarise(domain_, options_, proposed, ws.restricted, behaviors, ws.summary);
+  out.agenda =
+      summarise(domain_, options_, proposed, ws.restricted, behaviors, current, ws.summary);
   for (const AgendaItem& item : out.agenda)
     out.undecided += item.region->undecided();
   // 4. elicit
@@ -128,8 +129,9 @@ Decision ActionSelector::decide(const std::vector<Behavior>& behaviors,
     return out;
   }
   // 6. select
-  const Selection selection{*selector_, *rule_,  options_.vote.tiebreak, proposed,
-                            behaviors,  current, options_.preference};
+  const Selection selection{
+      *selector_, *rule_,  options_.vote.tiebreak, proposed,
+      behaviors,  current, options_.preference,    options_.median_whole_circle};
   out.action = select_action(selection, out.agenda, out.scores, *out.winner, rng);
   return out;
 }

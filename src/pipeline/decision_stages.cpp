@@ -178,18 +178,18 @@ std::size_t best_part(const Domain& d, const PreferenceOptions& pref,
 // median point. A part with no point found (an undecided paved piece) stays as it is, counted in
 // Decision::undecided; it has no median to stand for it.
 void add_entry(const std::shared_ptr<const Domain>& domain, const Options& o, const Candidate& c,
-               const Part& part, SummaryBuffers& s) {
+               const Part& part, const Point* whole_circle, SummaryBuffers& s) {
   const Domain& d = *domain;
   RegionPtr region;
   if (o.before == BeforeVote::median) {
     bool found = false;
     if (part.region) {
-      if (std::optional<Point> m = median_point(*part.region)) {
+      if (std::optional<Point> m = median_point(*part.region, part.region->hull(), whole_circle)) {
         s.point = std::move(*m);
         found = true;
       }
     } else {
-      found = median_point(d, part.boxes, hull(d, part.boxes), s.point);
+      found = median_point(d, part.boxes, hull(d, part.boxes), s.point, whole_circle);
     }
     if (found) {
       Box point(d.size());
@@ -208,9 +208,12 @@ void add_entry(const std::shared_ptr<const Domain>& domain, const Options& o, co
 
 std::vector<AgendaItem> summarise(const std::shared_ptr<const Domain>& domain, const Options& o,
                                   const Proposals& proposed, const Restricted& restricted,
-                                  const std::vector<Behavior>& behaviors, SummaryBuffers& s) {
+                                  const std::vector<Behavior>& behaviors,
+                                  const std::optional<Point>& current, SummaryBuffers& s) {
   const Domain& d = *domain;
   s.entries.clear();
+  const Point* whole_circle =
+      o.median_whole_circle == WholeCircleMedian::current && current ? &*current : nullptr;
   for (std::size_t j = 0; j < restricted.size; ++j) {
     const RestrictedCandidate& rc = restricted.candidates[j];
     if (rc.empty()) continue;
@@ -218,10 +221,10 @@ std::vector<AgendaItem> summarise(const std::shared_ptr<const Domain>& domain, c
     split_parts(d, o.split, rc, s);
     if (o.split == SplitPolicy::best_piece && s.parts.size() > 1) {
       const std::size_t best = best_part(d, o.preference, proposed.preferred[c.behavior], s);
-      add_entry(domain, o, c, s.parts[best], s);
+      add_entry(domain, o, c, s.parts[best], whole_circle, s);
     } else {
       for (const Part& part : s.parts)
-        add_entry(domain, o, c, part, s);
+        add_entry(domain, o, c, part, whole_circle, s);
     }
     s.parts.clear();
   }
@@ -312,8 +315,8 @@ std::optional<Point> select_action(const Selection& s, const std::vector<AgendaI
                                            : -std::numeric_limits<double>::infinity();
   for (std::size_t tried = 1;; ++tried) {
     const AgendaItem& w = agenda[winner];
-    const SelectionContext ctx{*w.region, w.hull,       w.behavior, s.proposed.preferred,
-                               s.current, s.preference, s.behaviors};
+    const SelectionContext ctx{*w.region, w.hull,       w.behavior,  s.proposed.preferred,
+                               s.current, s.preference, s.behaviors, s.median_whole_circle};
     if (std::optional<Point> action = s.selector.select(ctx, rng)) return action;
     if (w.region->undecided() == 0 || tried == agenda.size()) break;
     if (left.empty()) left = scores;

@@ -109,6 +109,12 @@ BeforeVote parse_before_vote(std::string_view s, const std::string& field) {
   unknown(field, "before-vote transform", s, "none, median");
 }
 
+WholeCircleMedian parse_whole_circle_median(std::string_view s, const std::string& field) {
+  if (s == "midpoint") return WholeCircleMedian::midpoint;
+  if (s == "current") return WholeCircleMedian::current;
+  unknown(field, "whole-circle median", s, "midpoint, current");
+}
+
 std::string_view to_string(SplitPolicy p) {
   switch (p) {
     case SplitPolicy::pieces:
@@ -141,6 +147,10 @@ std::string_view to_string(Indifference i) {
 
 std::string_view to_string(BeforeVote b) {
   return b == BeforeVote::none ? "none" : "median";
+}
+
+std::string_view to_string(WholeCircleMedian m) {
+  return m == WholeCircleMedian::midpoint ? "midpoint" : "current";
 }
 
 }  // namespace intervote

@@ -4,7 +4,9 @@
 namespace intervote {
 
 std::optional<Point> MedianSelector::select(const SelectionContext& ctx, Rng&) const {
-  return median_point(ctx.region, ctx.hull);
+  const bool at_current =
+      ctx.median_whole_circle == WholeCircleMedian::current && ctx.current.has_value();
+  return median_point(ctx.region, ctx.hull, at_current ? &*ctx.current : nullptr);
 }
 
 }  // namespace intervote

@@ -308,6 +308,34 @@ TEST(ActionSelector, MedianBeforeVoteReplacesEntriesByTheirMedians) {
   EXPECT_EQ(d.agenda[2].hull, (Box{{0.5, 0.5}, {160, 160}}));
 }
 
+TEST(ActionSelector, WholeCircleMedianAtTheCurrentHeading) {
+  // GoFast wants speed [1, 3] at any heading; with no restriction its entry spans the whole
+  // circle. Its median heads south (180) in the paper's reading, 37 (the current heading) with
+  // the option; Goal's arc [20, 40] keeps its midpoint 30 either way. Both before the vote and
+  // in the median selector after it.
+  const std::vector<Behavior> b{{"GoFast", {alt(kMotion, {{"speed", {1, 3}}})}, {}},
+                                {"Goal", {alt(kMotion, {{"heading", {20, 40}}})}, {}}};
+  const intervote::Point current{0.5, 37};
+  Options o = scenario_options();
+  o.before = intervote::BeforeVote::median;
+  Decision d = ActionSelector(kMotion, o).decide(b, current, 1);
+  ASSERT_EQ(d.agenda.size(), 2u);
+  EXPECT_EQ(d.agenda[0].hull, (Box{{2, 2}, {180, 180}}));
+  EXPECT_EQ(d.agenda[1].hull, (Box{{1.5, 1.5}, {30, 30}}));
+  o.median_whole_circle = intervote::WholeCircleMedian::current;
+  d = ActionSelector(kMotion, o).decide(b, current, 1);
+  EXPECT_EQ(d.agenda[0].hull, (Box{{2, 2}, {37, 37}}));
+  EXPECT_EQ(d.agenda[1].hull, (Box{{1.5, 1.5}, {30, 30}}));
+  // After the vote: GoFast's entry as the only one.
+  Options after = scenario_options();
+  const std::vector<Behavior> alone{b[0]};
+  EXPECT_EQ(ActionSelector(kMotion, after).decide(alone, current, 1).action,
+            (intervote::Point{2, 180}));
+  after.median_whole_circle = intervote::WholeCircleMedian::current;
+  EXPECT_EQ(ActionSelector(kMotion, after).decide(alone, current, 1).action,
+            (intervote::Point{2, 37}));
+}
+
 TEST(ActionSelector, BadInputThrowsInputError) {
   const ActionSelector selector(kMotion, scenario_options());
   EXPECT_THROW(selector.decide(scenario(), Point{4, 0}), InputError);    // speed outside [0,3]
@@ -364,7 +392,8 @@ TEST(Presets, TheSixMethods) {
   const auto one_of_result = intervote::preset("one-of-result").select.method;
   EXPECT_EQ(one_of_result->name(), "normal-current");
   EXPECT_EQ(one_of_result->parameters(),
-            (intervote::Parameters{{"sigma", 0.1}, {"budget", std::int64_t{1000}}}));
+            (intervote::Parameters{
+                {"sigma", 0.1}, {"budget", std::int64_t{1000}}, {"centre", std::string("point")}}));
   EXPECT_EQ(intervote::preset("median-after").select.method->name(), "median");
   EXPECT_EQ(intervote::preset("median-after").vote.rule->name(), "inverse-borda");
   EXPECT_THROW(intervote::preset("median-during"), InputError);

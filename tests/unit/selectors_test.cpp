@@ -51,8 +51,10 @@ struct Fixture {
         proposals{std::move(own)},
         current(std::move(cur)) {}
 
-  std::optional<Point> select(const intervote::PointSelector& s, std::uint64_t seed = 1) const {
-    const SelectionContext ctx{region, hull, 0, proposals, current, preference, behaviors};
+  std::optional<Point> select(
+      const intervote::PointSelector& s, std::uint64_t seed = 1,
+      intervote::WholeCircleMedian whole = intervote::WholeCircleMedian::midpoint) const {
+    const SelectionContext ctx{region, hull, 0, proposals, current, preference, behaviors, whole};
     Rng rng(seed);
     return s.select(ctx, rng);
   }
@@ -68,6 +70,22 @@ TEST(MedianSelector, CentreOfABox) {
 TEST(MedianSelector, CentreOfAnArcThroughTheSeam) {
   const Fixture f(kMotion, {{{1, 2}, {350, 10}}});
   EXPECT_EQ(f.select(intervote::MedianSelector{}), (Point{1.5, 0}));
+}
+
+TEST(MedianSelector, AWholeCircleTakesTheCurrentHeadingWhenAsked) {
+  // Speed [1, 2] × every heading: the literal median heads south (180); the option keeps the
+  // current heading, 37. A heading interval short of the whole circle keeps its midpoint.
+  const Fixture whole(kMotion, {{{1, 2}, {0, 360}}}, Point{0.5, 37});
+  EXPECT_EQ(whole.select(intervote::MedianSelector{}), (Point{1.5, 180}));
+  EXPECT_EQ(whole.select(intervote::MedianSelector{}, 1, intervote::WholeCircleMedian::current),
+            (Point{1.5, 37}));
+  const Fixture arc(kMotion, {{{1, 2}, {10, 350}}}, Point{0.5, 37});
+  EXPECT_EQ(arc.select(intervote::MedianSelector{}, 1, intervote::WholeCircleMedian::current),
+            (Point{1.5, 180}));
+  // Without a current action the midpoint stays.
+  const Fixture none(kMotion, {{{1, 2}, {0, 360}}});
+  EXPECT_EQ(none.select(intervote::MedianSelector{}, 1, intervote::WholeCircleMedian::current),
+            (Point{1.5, 180}));
 }
 
 TEST(MedianSelector, RepairedIntoARing) {
@@ -200,6 +218,39 @@ TEST(NormalCurrentSelector, DrawsAcrossTheSeamAreWrapped) {
   EXPECT_GT(past_seam, 30);
 }
 
+TEST(NormalCurrentSelector, PerComponentCentresTheComponentsThatFit) {
+  // The winner speed [1, 2] × heading [30, 150] after a slowed move: current (0.5, 40). Read as a
+  // point the current action is outside, so both components are uniform (heading mean 90);
+  // centred per component the heading is normal around 40 (sigma 0.1 × 360 = 36) cut to
+  // [30, 150], mean 40 + 36 (φ(-10/36) - φ(110/36)) / (Φ(110/36) - Φ(-10/36)) = 62.5, and the
+  // speed, whose current value is outside [1, 2], uniform (mean 1.5).
+  const Fixture f(kMotion, {{{1, 2}, {30, 150}}}, Point{0.5, 40});
+  const intervote::NormalCurrentSelector point(0.1, 1000), component(0.1, 1000, "component");
+  const int n = 4000;
+  double point_h = 0, comp_h = 0, comp_s = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto a = f.select(point, static_cast<std::uint64_t>(i));
+    const auto b = f.select(component, static_cast<std::uint64_t>(i));
+    ASSERT_TRUE(f.region.contains(*a));
+    ASSERT_TRUE(f.region.contains(*b));
+    point_h += (*a)[1];
+    comp_h += (*b)[1];
+    comp_s += (*b)[0];
+  }
+  EXPECT_NEAR(point_h / n, 90, 2);
+  EXPECT_NEAR(comp_h / n, 62.5, 1.5);
+  EXPECT_NEAR(comp_s / n, 1.5, 0.02);
+  // A current action inside the region: both centrings agree draw for draw on a box.
+  const Fixture inside(kMotion, {{{1, 2}, {30, 150}}}, Point{1.5, 40});
+  for (std::uint64_t seed = 0; seed < 50; ++seed)
+    EXPECT_EQ(inside.select(point, seed), inside.select(component, seed));
+  // A region that is not one box: the draws are rejected until inside.
+  const Fixture ring(kSquare, kRingBoxes, Point{5, 2});
+  for (std::uint64_t seed = 0; seed < 100; ++seed)
+    EXPECT_TRUE(ring.region.contains(*ring.select(component, seed)));
+  EXPECT_THROW(intervote::NormalCurrentSelector(0.1, 10, "centroid"), intervote::InputError);
+}
+
 TEST(NormalCurrentSelector, ExhaustedBudgetFallsBackInsideTheRegion) {
   // sigma of 100 widths almost never lands in a thin box; budget 1.
   const Fixture f(kSquare, {{{1, 1.01}, {1, 1.01}}}, Point{1.005, 1.005});
@@ -289,8 +340,11 @@ TEST(RegistrySelectors, NamesAndErrors) {
   EXPECT_THROW(intervote::ChebyshevSelector(0), intervote::InputError);
   // A selector describes itself by the parameters the registry builds it from.
   const auto n = registry.make_selector("normal-current", {{"sigma", 0.02}});
-  EXPECT_EQ(n->parameters(),
-            (intervote::Parameters{{"sigma", 0.02}, {"budget", std::int64_t{1000}}}));
+  EXPECT_EQ(n->parameters(), (intervote::Parameters{{"sigma", 0.02},
+                                                    {"budget", std::int64_t{1000}},
+                                                    {"centre", std::string("point")}}));
+  EXPECT_THROW(registry.make_selector("normal-current", {{"centre", std::string("middle")}}),
+               intervote::InputError);
 }
 
 }  // namespace

@@ -38,7 +38,8 @@ void restrict_candidates(const std::shared_ptr<const Domain>& domain,
 // `o.agenda_cap` entries.
 std::vector<AgendaItem> summarise(const std::shared_ptr<const Domain>& domain, const Options& o,
                                   const Proposals& proposed, const Restricted& restricted,
-                                  const std::vector<Behavior>& behaviors, SummaryBuffers& buffers);
+                                  const std::vector<Behavior>& behaviors,
+                                  const std::optional<Point>& current, SummaryBuffers& buffers);
 
 // 4. elicit: every behaviour measures every agenda entry and ranks the agenda by its measure.
 // Throws LimitError past kMaxMeasures (behaviours × entries), before allocating them.
@@ -63,6 +64,7 @@ struct Selection {
   const std::vector<Behavior>& behaviors;
   const std::optional<Point>& current;
   const PreferenceOptions& preference;
+  WholeCircleMedian median_whole_circle = WholeCircleMedian::midpoint;
 };
 
 // 6. select: a point inside the exact winning region. An undecided winner (a paved piece in which

@@ -57,6 +57,7 @@ struct Options {
   AlternativeForm alternatives = AlternativeForm::intervals;
   Indifference indifference = Indifference::domain;
   BeforeVote before = BeforeVote::none;
+  WholeCircleMedian median_whole_circle = WholeCircleMedian::midpoint;
   SplitPolicy split = SplitPolicy::pieces;
   // An empty agenda selects fallback_point() (soft restrictions relaxed) instead of locking.
   bool fallback = false;
@@ -85,9 +86,11 @@ SplitPolicy parse_split(std::string_view s, const std::string& field);
 AlternativeForm parse_alternative_form(std::string_view s, const std::string& field);
 Indifference parse_indifference(std::string_view s, const std::string& field);
 BeforeVote parse_before_vote(std::string_view s, const std::string& field);
+WholeCircleMedian parse_whole_circle_median(std::string_view s, const std::string& field);
 std::string_view to_string(SplitPolicy p);
 std::string_view to_string(AlternativeForm f);
 std::string_view to_string(Indifference i);
 std::string_view to_string(BeforeVote b);
+std::string_view to_string(WholeCircleMedian m);
 
 }  // namespace intervote

@@ -9,6 +9,7 @@
 #include "intervote/parameters.hpp"
 #include "intervote/pipeline/alternative.hpp"
 #include "intervote/pipeline/behavior.hpp"
+#include "intervote/region/median.hpp"
 #include "intervote/region/region.hpp"
 #include "intervote/vote/measure.hpp"
 
@@ -26,6 +27,8 @@ struct SelectionContext {
   const std::optional<Point>& current;  // the current action, if known
   const PreferenceOptions& preference;
   const std::vector<Behavior>& behaviors;  // with their restrictions
+  // What a median takes on a component the region spans whole on a circle (Options).
+  WholeCircleMedian median_whole_circle = WholeCircleMedian::midpoint;
 };
 
 // Turns the winning region into one action, a point inside the exact region (docs/design.md §3.7).

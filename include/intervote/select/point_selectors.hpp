@@ -23,25 +23,35 @@ class UniformSelector final : public PointSelector {
 
 // The paper's "one of result": normal around the current value when it lies in the region
 // (rejecting draws outside it, per component on a single box; after `budget` rejections, the
-// current value itself), uniform
-// otherwise.
+// current value itself), uniform otherwise. Centred per `centre`: "point" (the paper's literal
+// reading) tests the current action as a point, so a current speed outside a winner's speed
+// interval redraws the heading uniformly too; "component" centres each component on its
+// current value when that lies in the region's hull on that component and draws the others
+// uniformly there (rejecting points outside a region that is not one box; after `budget`
+// rejections, a uniform point of the region).
 class NormalCurrentSelector final : public PointSelector {
  public:
   static constexpr double kDefaultSigma = 0.1;
   static constexpr int kDefaultBudget = 1000;
+  enum class Centre { point, component };
   // Throws InputError on "sigma" unless it is a positive finite number, on "budget" unless it
-  // is in [1, 1e9].
-  explicit NormalCurrentSelector(double sigma = kDefaultSigma,
-                                 std::int64_t budget = kDefaultBudget);
+  // is in [1, 1e9], on "centre" unless it is "point" or "component".
+  explicit NormalCurrentSelector(double sigma = kDefaultSigma, std::int64_t budget = kDefaultBudget,
+                                 std::string_view centre = "point");
   std::string_view name() const override { return "normal-current"; }
   Parameters parameters() const override {
-    return {{"sigma", sigma_}, {"budget", std::int64_t{budget_}}};
+    return {{"sigma", sigma_},
+            {"budget", std::int64_t{budget_}},
+            {"centre", std::string(centre_ == Centre::point ? "point" : "component")}};
   }
   std::optional<Point> select(const SelectionContext& ctx, Rng& rng) const override;
 
  private:
+  std::optional<Point> select_per_component(const SelectionContext& ctx, Rng& rng) const;
+
   double sigma_;
   int budget_;
+  Centre centre_ = Centre::point;
 };
 
 // The region's point nearest the current action (the median without a current action).
