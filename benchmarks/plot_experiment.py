@@ -1,15 +1,19 @@
 #!/usr/bin/python3
 """Draws the paper's figures from an intervote experiment database.
 
-    plot_experiment.py FILE.sqlite OUTDIR [--experiment ID | --world NAME]
+    plot_experiment.py FILE.sqlite OUTDIR [--experiment ID | --world NAME] [--time WHICH]
 
 Writes into OUTDIR, as PNG and SVG, one line per method over the change rate with 95% confidence
 intervals:
-  decision_time   mean decision time, microseconds (the paper's Fig. 3)
+  decision_time   decision time, microseconds (the paper's Fig. 3): by --time, the mean over runs
+                  of each run's median thread CPU time (cpu-median, the default), of its mean
+                  CPU time (cpu-mean) or of its mean wall time (wall-mean)
   steps           mean steps to the target, successful runs only (Fig. 4)
   locked          locked steps, % of a run's steps (Fig. 5)
   success         runs that reached the target, %
 Means use Student's t interval over the runs; the success rate uses Wilson's score interval.
+Each method has its own colour, marker and line style (readable in greyscale); ticks sit at the
+measured rates; the legend sits beside the axes.
 Needs only the standard library and matplotlib (Debian: python3-matplotlib).
 Exit status: 0 done, 2 bad arguments or an unusable database.
 """
@@ -115,15 +119,23 @@ def choose_experiment(db, path, wanted, world=None):
 
 
 def world_title(db, experiment):
+    """The world's name of a sweep's experiment, else ''."""
     row = db.execute("SELECT parameters FROM experiments WHERE id = ?", (experiment,)).fetchone()
     world = world_of(row[0]) if row else None
-    return f" (world {world})" if world else ""
+    return world or ""
 
 
-def load_runs(db, experiment):
+TIME_COLUMNS = {"cpu-median": "decision_cpu_us_median", "cpu-mean": "decision_cpu_us_mean",
+                "wall-mean": "decision_us_mean"}
+TIME_LABELS = {"cpu-median": "decision time (µs): run's median thread CPU time",
+               "cpu-mean": "decision time (µs): run's mean thread CPU time",
+               "wall-mean": "decision time (µs): run's mean wall time"}
+
+
+def load_runs(db, experiment, time="cpu-median"):
     rows = db.execute(
         "SELECT method, rate, success, steps, locked_no_action + locked_blocked, "
-        "decision_us_mean FROM runs WHERE experiment = ? ORDER BY method, rate, run",
+        f"{TIME_COLUMNS[time]} FROM runs WHERE experiment = ? ORDER BY method, rate, run",
         (experiment,)).fetchall()
     groups = {}  # method -> rate -> list of rows
     for method, rate, success, steps, locked, decision in rows:
@@ -158,12 +170,23 @@ def success_stat(runs):
     return wilson(sum(1 for r in runs if r[0]), len(runs))
 
 
+# name, title, y label (None: by --time), statistic.
 FIGURES = [
-    ("decision_time", "mean decision time (µs)", decision_stat),
-    ("steps", "mean steps to the target (successful runs)", steps_stat),
-    ("locked", "locked steps (% of steps)", locked_stat),
-    ("success", "success rate (%)", success_stat),
+    ("decision_time", "Decision time (the paper's Fig. 3)", None, decision_stat),
+    ("steps", "Steps to the target (Fig. 4)", "mean steps to the target (successful runs)",
+     steps_stat),
+    ("locked", "Locked steps (Fig. 5)", "locked steps (% of a run's steps)", locked_stat),
+    ("success", "Success", "runs that reached the target (%)", success_stat),
 ]
+MARKERS = ["o", "s", "^", "D", "v", "P", "X", "*", "<", ">", "h", "p"]
+STYLES = ["-", "--", ":", "-."]
+
+
+def method_style(k):
+    """Colour, marker and line style of the k-th method: the three change together, so lines
+    stay apart in greyscale too."""
+    return {"color": f"C{k % 10}", "marker": MARKERS[k % len(MARKERS)],
+            "linestyle": STYLES[k % len(STYLES)]}
 
 
 def save_figure(fig, outdir, name, dpi=150):
@@ -179,7 +202,7 @@ def save_figure(fig, outdir, name, dpi=150):
     return paths
 
 
-def plot(groups, outdir, title):
+def plot(groups, outdir, subtitle, time="cpu-median"):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -189,31 +212,27 @@ def plot(groups, outdir, title):
     matplotlib.rcParams["svg.hashsalt"] = "intervote"  # reproducible SVG ids
     os.makedirs(outdir, exist_ok=True)
     written = []
-    for name, label, stat in FIGURES:
-        methods = method_order(groups)
-        many = len(methods) > 6  # then the legend goes beside the axes
-        fig, ax = plt.subplots(figsize=(9.6 if many else 6.4, 4.8 if many else 4.2))
-        styles = ["-", "--", ":", "-."]  # ten colours, then the next line style
-        markers = ["o", "s", "^", "D"]
+    methods = method_order(groups)
+    measured = sorted({r for rates in groups.values() for r in rates})
+    for name, title, label, stat in FIGURES:
+        fig, ax = plt.subplots(figsize=(8.0, 4.2))
         for k, method in enumerate(methods):
             rates = sorted(groups[method])
             values = [stat(groups[method][r]) for r in rates]
             y = [v[0] for v in values]
             low = [v[1] for v in values]
             high = [v[2] for v in values]
-            line, = ax.plot(rates, y, marker=markers[(k // 10) % 4],
-                            linestyle=styles[(k // 10) % 4], label=method)
+            line, = ax.plot(rates, y, label=method, markersize=5, **method_style(k))
             ax.fill_between(rates, [lo if math.isfinite(lo) else v for lo, v in zip(low, y)],
                             [hi if math.isfinite(hi) else v for hi, v in zip(high, y)],
-                            color=line.get_color(), alpha=0.15, linewidth=0)
+                            color=line.get_color(), alpha=0.12, linewidth=0)
+        ax.set_xticks(measured)
+        ax.set_xticklabels([f"{r:g}" for r in measured])
         ax.set_xlabel("change rate (% of obstacles moved per step)")
-        ax.set_ylabel(label)
-        ax.set_title(title)
+        ax.set_ylabel(label or TIME_LABELS[time])
+        ax.set_title(f"{title}\n{subtitle}", fontsize="medium")
         ax.grid(True, alpha=0.3)
-        if many:
-            ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
-        else:
-            ax.legend(fontsize="small")
+        ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
         fig.tight_layout()
         written += save_figure(fig, outdir, name)
     return written
@@ -231,17 +250,21 @@ def main(argv):
     which.add_argument("--experiment", type=int, metavar="ID",
                        help="experiment id when the file holds several (default: the last)")
     which.add_argument("--world", metavar="NAME", help="the experiment of this world of a sweep")
+    parser.add_argument("--time", choices=sorted(TIME_COLUMNS), default="cpu-median",
+                        help="the decision-time figure's measure (default: cpu-median, each run's "
+                             "median thread CPU time)")
     args = parser.parse_args(argv)
     try:
         db = open_database(args.database)
         experiment = choose_experiment(db, args.database, args.experiment, args.world)
-        groups = load_runs(db, experiment)
+        groups = load_runs(db, experiment, args.time)
         if not groups:
             raise UsageError(f"{args.database}: experiment {experiment} has no runs")
         n = sum(len(runs) for rates in groups.values() for runs in rates.values())
+        world = world_title(db, experiment)
         written = plot(groups, args.outdir,
-                       f"experiment {experiment}{world_title(db, experiment)}, {n} runs "
-                       "(shaded: 95% confidence interval)")
+                       (f"world {world}, " if world else "") +
+                       f"{n} runs (shaded: 95% confidence interval)", args.time)
     except UsageError as e:
         print(f"plot_experiment: {e}", file=sys.stderr)
         return 2
