@@ -1,8 +1,7 @@
 find_package(CLI11 2.1 REQUIRED)
 
-add_executable(intervote main.cpp input.cpp decide.cpp vote.cpp experiment.cpp
-                         experiment_setup.cpp exit_status.cpp growth.cpp heap_meter.cpp help.cpp
-                         jsonl.cpp options.cpp repeat.cpp sweep.cpp)
+add_executable(intervote main.cpp input.cpp decide.cpp vote.cpp experiment.cpp exit_status.cpp
+                         growth.cpp heap_meter.cpp help.cpp jsonl.cpp options.cpp repeat.cpp)
 # The program knows every kind of every solver this build has through intervote::builtins.
 target_link_libraries(intervote PRIVATE intervote::core intervote::io intervote::builtins
                       intervote::sim intervote::experiment CLI11::CLI11 intervote_warnings)

@@ -9,15 +9,15 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "experiment_setup.hpp"
 #include "input.hpp"
 #include "intervote/error.hpp"
 #include "intervote/experiment/csv_export.hpp"
 #include "intervote/experiment/merge.hpp"
+#include "intervote/experiment/setup.hpp"
 #include "intervote/experiment/store.hpp"
+#include "intervote/experiment/sweep.hpp"
 #include "intervote/sim/method.hpp"
 #include "options.hpp"
-#include "sweep.hpp"
 #if INTERVOTE_WITH_MPI
 #include "mpi_sweep.hpp"
 #endif
@@ -26,7 +26,7 @@ namespace intervote::cli {
 
 namespace {
 
-int run(const ExperimentArgs& a) {
+int run(const experiment::ExperimentArgs& a) {
   if (a.mpi) {
 #if INTERVOTE_WITH_MPI
     return run_mpi_sweep(a);
@@ -36,7 +36,7 @@ int run(const ExperimentArgs& a) {
                      "installed, e.g. Debian's libopenmpi-dev, and -DINTERVOTE_WITH_MPI=ON)");
 #endif
   }
-  const ExperimentSetup setup =
+  const experiment::ExperimentSetup setup =
       read_setup(a, a.config.empty() ? std::nullopt : std::optional(read_input(a.config)));
   const experiment::Shard shard =
       a.shard.empty() ? experiment::Shard{} : experiment::parse_shard(a.shard);
@@ -47,7 +47,7 @@ int run(const ExperimentArgs& a) {
   experiment::RunnerOptions options;
   options.jobs = a.jobs;
   options.trace = a.trace;
-  const SweepReport report = run_sweep(store, setup, plans, options);
+  const experiment::SweepReport report = run_sweep(store, setup, plans, options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cerr << "intervote: " << count_of(report.computed, "run") << " computed, "
@@ -60,7 +60,7 @@ int run(const ExperimentArgs& a) {
 }  // namespace
 
 Command add_experiment(CLI::App& app) {
-  auto a = std::make_shared<ExperimentArgs>();
+  auto a = std::make_shared<experiment::ExperimentArgs>();
   CLI::App* sub = app.add_subcommand(
       "experiment",
       "Run the paper's experiment (an agent crossing a grid of moving obstacles) for worlds x "
@@ -73,7 +73,7 @@ Command add_experiment(CLI::App& app) {
   sub->add_option("--db", a->db, "SQLite database to write (created if missing)")->required();
   CLI::Option* runs =
       sub->add_option("--runs", a->runs, "runs per method and rate, 1 to 1000000000 (default 200)")
-          ->check(whole_number(1, kMaxRuns))
+          ->check(whole_number(1, experiment::kMaxRuns))
           ->type_name("N");
   std::string builtin;
   for (const std::string& n : sim::builtin_method_names())

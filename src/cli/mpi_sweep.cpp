@@ -19,8 +19,8 @@
 #include "intervote/error.hpp"
 #include "intervote/experiment/merge.hpp"
 #include "intervote/experiment/store.hpp"
+#include "intervote/experiment/sweep.hpp"
 #include "options.hpp"
-#include "sweep.hpp"
 
 namespace intervote::cli {
 
@@ -114,7 +114,7 @@ std::size_t merge_rank_files(const fs::path& db) {
 
 }  // namespace
 
-int run_mpi_sweep(const ExperimentArgs& a) {
+int run_mpi_sweep(const experiment::ExperimentArgs& a) {
   Session mpi;
   const auto start = std::chrono::steady_clock::now();
 
@@ -136,7 +136,7 @@ int run_mpi_sweep(const ExperimentArgs& a) {
 
   // The plans, on every rank; on rank 0, which of their runs the database holds (after merging
   // an interrupted run's rank files into it).
-  ExperimentSetup setup;
+  experiment::ExperimentSetup setup;
   std::vector<std::vector<experiment::Task>> plans;
   std::string stored;  // a byte per task of the plans, in their order: 1 when stored
   std::size_t recovered = 0;
@@ -185,7 +185,7 @@ int run_mpi_sweep(const ExperimentArgs& a) {
 
   // Each rank into its own file. A failure ends the whole job now rather than when the other
   // ranks are done: what they wrote stays in their files for the next run.
-  SweepReport report;
+  experiment::SweepReport report;
   try {
     experiment::Store store(rank_file(a.db, mpi.rank()));
     experiment::RunnerOptions options;

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "experiment_setup.hpp"
+#include "intervote/experiment/setup.hpp"
 
 namespace intervote::cli {
 
@@ -11,6 +11,6 @@ namespace intervote::cli {
 // gets the rows `--jobs 1` gives. A rank whose runs fail reports its error and aborts the job
 // (MPI_Abort): the runs already written stay in the rank files, which the next run merges first,
 // so it resumes. Returns the exit status; errors are reported here, once.
-int run_mpi_sweep(const ExperimentArgs& args);
+int run_mpi_sweep(const experiment::ExperimentArgs& args);
 
 }  // namespace intervote::cli

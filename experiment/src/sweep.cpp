@@ -1,10 +1,10 @@
-#include "sweep.hpp"
+#include "intervote/experiment/sweep.hpp"
 
 #include "intervote/experiment/summary.hpp"
 #include "intervote/experiment/trace.hpp"
 #include "intervote/sim/episode.hpp"
 
-namespace intervote::cli {
+namespace intervote::experiment {
 
 SweepReport run_sweep(experiment::Store& store, const ExperimentSetup& setup,
                       const std::vector<std::vector<experiment::Task>>& plans,
@@ -46,4 +46,4 @@ std::string sweep_summary(const experiment::Store& store, const ExperimentSetup&
   return out;
 }
 
-}  // namespace intervote::cli
+}  // namespace intervote::experiment

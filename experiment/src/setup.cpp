@@ -1,4 +1,4 @@
-#include "experiment_setup.hpp"
+#include "intervote/experiment/setup.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -7,7 +7,7 @@
 #include "intervote/error.hpp"
 #include "intervote/io/json_input.hpp"
 
-namespace intervote::cli {
+namespace intervote::experiment {
 
 namespace {
 
@@ -174,4 +174,4 @@ std::vector<std::vector<experiment::Task>> make_plans(const ExperimentSetup& set
   return plans;
 }
 
-}  // namespace intervote::cli
+}  // namespace intervote::experiment

@@ -4,12 +4,12 @@
 #include <string>
 #include <vector>
 
-#include "experiment_setup.hpp"
 #include "intervote/experiment/plan.hpp"
 #include "intervote/experiment/runner.hpp"
+#include "intervote/experiment/setup.hpp"
 #include "intervote/experiment/store.hpp"
 
-namespace intervote::cli {
+namespace intervote::experiment {
 
 struct SweepReport {
   std::size_t computed = 0;
@@ -26,4 +26,4 @@ SweepReport run_sweep(experiment::Store& store, const ExperimentSetup& setup,
 // "world NAME", the tables separated by an empty line.
 std::string sweep_summary(const experiment::Store& store, const ExperimentSetup& setup);
 
-}  // namespace intervote::cli
+}  // namespace intervote::experiment

@@ -12,7 +12,7 @@
 #include "intervote/sim/config.hpp"
 #include "intervote/sim/method.hpp"
 
-namespace intervote::cli {
+namespace intervote::experiment {
 
 // Most runs per method and rate, on the command line as in the configuration.
 inline constexpr std::uint64_t kMaxRuns = 1'000'000'000;
@@ -63,4 +63,4 @@ ExperimentSetup read_setup(const ExperimentArgs& args, const std::optional<std::
 std::vector<std::vector<experiment::Task>> make_plans(const ExperimentSetup& setup,
                                                       experiment::Shard shard);
 
-}  // namespace intervote::cli
+}  // namespace intervote::experiment
