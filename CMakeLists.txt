@@ -30,6 +30,30 @@ if(INTERVOTE_WITH_MPI AND NOT MPI_CXX_FOUND)
                       "openmpi-bin), or -DINTERVOTE_WITH_MPI=OFF")
 endif()
 
+# The Python module (python/), on by default when pybind11 and a Python with its headers are
+# found (Debian: pybind11-dev python3-dev). The system's /usr/bin/python3 by default, not a pyenv
+# or virtualenv python3 first on PATH: its packages (python3-numpy, ...) are what scripts/setup
+# installs. -DPython3_EXECUTABLE=... builds for another.
+if(INTERVOTE_BUILD_EXPERIMENT AND (NOT DEFINED INTERVOTE_WITH_PYTHON OR INTERVOTE_WITH_PYTHON))
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python of the intervote module")
+  endif()
+  find_package(Python3 3.8 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python3_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+endif()
+set(_intervote_python_found OFF)
+if(Python3_FOUND AND pybind11_FOUND)
+  set(_intervote_python_found ON)
+endif()
+option(INTERVOTE_WITH_PYTHON "Build the Python module intervote (needs pybind11 and Python's headers)"
+       ${_intervote_python_found})
+if(INTERVOTE_WITH_PYTHON AND NOT _intervote_python_found)
+  message(FATAL_ERROR "INTERVOTE_WITH_PYTHON needs pybind11 and a Python 3 with its headers "
+                      "(Debian: pybind11-dev python3-dev), or -DINTERVOTE_WITH_PYTHON=OFF")
+endif()
+
 if(INTERVOTE_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "INTERVOTE_BUILD_FUZZERS needs clang (libFuzzer), but the C++ compiler is "
@@ -65,6 +89,8 @@ intervote_requires(INTERVOTE_BUILD_TESTS INTERVOTE_BUILD_IO)
 intervote_requires(INTERVOTE_BUILD_BENCHMARKS INTERVOTE_BUILD_IO)
 intervote_requires(INTERVOTE_BUILD_FUZZERS INTERVOTE_BUILD_IO)
 intervote_requires(INTERVOTE_WITH_MPI INTERVOTE_BUILD_CLI)
+intervote_requires(INTERVOTE_WITH_PYTHON INTERVOTE_BUILD_IO INTERVOTE_BUILD_SIM
+                   INTERVOTE_BUILD_EXPERIMENT)
 
 include(GNUInstallDirs)
 
@@ -76,7 +102,7 @@ target_compile_options(intervote_warnings INTERFACE -Wall -Wextra -Wpedantic -Ws
                        -Wno-sign-conversion $<$<BOOL:${INTERVOTE_WERROR}>:-Werror>)
 
 # Each library owns its headers (include/ for the core, <library>/include for the others);
-# arrows point down only: cli -> experiment -> sim -> solvers -> io -> core.
+# arrows point down only: cli, python -> experiment -> sim -> solvers -> io -> core.
 add_subdirectory(src)
 if(INTERVOTE_BUILD_IO)
   add_subdirectory(io)
@@ -99,6 +125,9 @@ if(INTERVOTE_BUILD_EXPERIMENT)
 endif()
 if(INTERVOTE_BUILD_CLI)
   add_subdirectory(src/cli)
+endif()
+if(INTERVOTE_WITH_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(INTERVOTE_BUILD_TESTS)

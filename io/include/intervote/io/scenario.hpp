@@ -40,10 +40,12 @@ class ScenarioReader {
   // Errors name `field.key` (`key` when field is empty). The rule, point selector and baseline
   // are built from the registry (read_object: a name, or only parameters over base's object).
   Options read_options(const nlohmann::json& j, const std::string& field, Options base) const;
-
- private:
+  // One restriction, {"keep"|"forbid": {KIND: spec}} (and "soft", which the caller reads), its
+  // kind from the registry. Throws InputError naming `field` or a key below it.
   RestrictionPtr read_restriction(const std::shared_ptr<const Domain>& d, const nlohmann::json& j,
                                   const std::string& field) const;
+
+ private:
   std::shared_ptr<const Registry> registry_;
 };
 
