@@ -72,8 +72,7 @@ def test_readers(traced):
     for r in runs:
         steps = intervote.read_steps(db, r["id"], as_frame=False)
         assert len(steps) == r["steps"]
-        assert [s["step"] for s in steps] == list(range(len(steps))) or \
-            [s["step"] for s in steps] == list(range(1, len(steps) + 1))
+        assert [s["step"] for s in steps] == list(range(1, r["steps"] + 1))
         assert {s["method"] for s in steps} == {r["method"]}
     by_key = intervote.read_steps(db, method="no-indiff-1", rate=10, run=1, as_frame=False)
     assert by_key and all(s["run"] == 1 for s in by_key)
