@@ -32,24 +32,26 @@ using namespace pybind11::literals;
 using nlohmann::json;
 using nlohmann::ordered_json;
 
+// A Python int as a JSON integer (signed when it fits, else unsigned).
+json integer(py::handle i, const std::string& field) {
+  int overflow = 0;
+  const long long x = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
+  if (overflow == 0) return static_cast<std::int64_t>(x);
+  if (overflow > 0) {
+    const unsigned long long u = PyLong_AsUnsignedLongLong(i.ptr());
+    if (!PyErr_Occurred()) return static_cast<std::uint64_t>(u);
+    PyErr_Clear();
+  }
+  throw InputError(field, "integer out of the range of 64 bits");
+}
+
 json from_python_at(py::handle v, const std::string& field, std::size_t depth) {
   if (depth > json_in::kMaxDepth)
     throw LimitError(field + ": nested deeper than " + std::to_string(json_in::kMaxDepth) +
                      " levels (a list or dict that holds itself?)");
   if (v.is_none()) return nullptr;
   if (PyBool_Check(v.ptr())) return v.ptr() == Py_True;
-  if (PyLong_Check(v.ptr()) || (!PyFloat_Check(v.ptr()) && PyIndex_Check(v.ptr()))) {
-    const py::int_ i = py::reinterpret_steal<py::int_>(PyNumber_Index(v.ptr()));
-    int overflow = 0;
-    const long long x = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
-    if (overflow == 0) return static_cast<std::int64_t>(x);
-    if (overflow > 0) {
-      const unsigned long long u = PyLong_AsUnsignedLongLong(i.ptr());
-      if (!PyErr_Occurred()) return static_cast<std::uint64_t>(u);
-      PyErr_Clear();
-    }
-    throw InputError(field, "integer out of the range of 64 bits");
-  }
+  if (PyLong_Check(v.ptr())) return integer(v, field);
   if (PyFloat_Check(v.ptr())) return PyFloat_AS_DOUBLE(v.ptr());
   if (PyUnicode_Check(v.ptr())) return v.cast<std::string>();
   if (PyDict_Check(v.ptr())) {
@@ -62,6 +64,7 @@ json from_python_at(py::handle v, const std::string& field, std::size_t depth) {
     }
     return out;
   }
+  // Lists, tuples, NumPy arrays.
   if (PySequence_Check(v.ptr()) && !PyBytes_Check(v.ptr()) && !PyByteArray_Check(v.ptr())) {
     json out = json::array();
     const py::sequence s = v.cast<py::sequence>();
@@ -69,8 +72,17 @@ json from_python_at(py::handle v, const std::string& field, std::size_t depth) {
       out.push_back(from_python_at(s[i], element(field, i), depth + 1));
     return out;
   }
-  if (PyNumber_Check(v.ptr()) && py::hasattr(v, "__float__"))  // e.g. numpy.float32
-    return v.cast<double>();
+  // Other numbers, e.g. NumPy's integers and float32.
+  if (PyIndex_Check(v.ptr())) {
+    PyObject* i = PyNumber_Index(v.ptr());
+    if (i != nullptr) return integer(py::reinterpret_steal<py::object>(i), field);
+    PyErr_Clear();
+  }
+  if (PyNumber_Check(v.ptr())) {
+    const double x = PyFloat_AsDouble(v.ptr());
+    if (!(x == -1.0 && PyErr_Occurred())) return x;
+    PyErr_Clear();
+  }
   throw InputError(field, "cannot be read as JSON: a " +
                               py::str(py::type::handle_of(v).attr("__name__")).cast<std::string>());
 }

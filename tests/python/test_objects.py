@@ -207,3 +207,16 @@ def test_options_read_as_a_scenario():
     assert o.split == "whole" and o.seed == 5 and o.rule == "inverse-borda"
     assert intervote.Options().select == "median"
     assert intervote.Options(baseline="priority").baseline == "priority"
+
+
+def test_numpy_values():
+    np = pytest.importorskip("numpy")
+    domain, behaviors = one_dimension(1, 2, 4)
+    selector = intervote.ActionSelector(domain)
+    same_action = selector.decide(behaviors, [3.0], 3).action
+    assert selector.decide(behaviors, np.array([3.0]), np.uint64(3)).action == same_action
+    a = intervote.Alternative(domain, {"x": np.array([np.float32(1.5), np.int64(3)])})
+    assert a.box == ((1.5, 3.0),)
+    with pytest.raises(intervote.InputError) as e:
+        selector.decide(behaviors, np.array([[3.0]]))
+    assert e.value.field == "current[0]"
