@@ -28,5 +28,8 @@ if(NOT _intervote_site)
 endif()
 set(INTERVOTE_PYTHON_INSTALL_DIR ${_intervote_site} CACHE STRING
     "Where cmake --install puts the Python package intervote (relative: to the install prefix)")
-install(TARGETS intervote_python LIBRARY DESTINATION ${INTERVOTE_PYTHON_INSTALL_DIR}/intervote)
-install(FILES ${INTERVOTE_PYTHON_FILES} DESTINATION ${INTERVOTE_PYTHON_INSTALL_DIR}/intervote)
+# Component python: `cmake --install build --component python` installs the package alone.
+install(TARGETS intervote_python LIBRARY DESTINATION ${INTERVOTE_PYTHON_INSTALL_DIR}/intervote
+        COMPONENT python)
+install(FILES ${INTERVOTE_PYTHON_FILES} DESTINATION ${INTERVOTE_PYTHON_INSTALL_DIR}/intervote
+        COMPONENT python)
