@@ -1,9 +1,11 @@
 # The Python module `intervote` (docs/python.md): the package intervote/ (its Python files and
 # the compiled _intervote beside them) in ${build}/python, so that
 # PYTHONPATH=build/release/python python3 -c 'import intervote' works without installing.
-# Two translation units: the module and its errors (module.cpp), the library's objects
-# (objects.cpp). NO_EXTRAS: no LTO, so the module builds as the libraries do.
-pybind11_add_module(intervote_python MODULE NO_EXTRAS src/module.cpp src/objects.cpp)
+# Three translation units: the module, its errors, decide() and experiment() (module.cpp), the
+# objects the behaviours are made of (behaviors.cpp), the selector and its decision
+# (decisions.cpp). NO_EXTRAS: no LTO, so the module builds as the libraries do.
+pybind11_add_module(intervote_python MODULE NO_EXTRAS src/module.cpp src/behaviors.cpp
+                    src/decisions.cpp)
 set_target_properties(intervote_python PROPERTIES OUTPUT_NAME _intervote
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/intervote)
 target_link_libraries(intervote_python PRIVATE intervote::core intervote::io intervote::builtins

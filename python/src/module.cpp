@@ -1,6 +1,6 @@
 // The Python module `intervote` (docs/python.md): its errors, decide() on a scenario as the
 // `intervote decide` program prints it, experiment() as `intervote experiment` runs it; the
-// library's objects are objects.cpp's.
+// library's objects are behaviors.cpp's and decisions.cpp's.
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "convert.hpp"
+#include "bindings.hpp"
 #include "intervote/builtins.hpp"
 #include "intervote/error.hpp"
 #include "intervote/experiment/setup.hpp"
@@ -332,5 +332,6 @@ PYBIND11_MODULE(_intervote, m) {
         "paper's setup); runs, methods, rates and seed override it. Stored runs are skipped. "
         "Returns {db, computed, already_stored, summary: [one dict per world, method and "
         "rate], table: the program's summary text}.");
-  add_objects(m);
+  add_behaviors(m);
+  add_decisions(m);
 }

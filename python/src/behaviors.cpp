@@ -1,61 +1,23 @@
-// The library's objects in Python, for a loop of decisions in one process: Component, Domain,
-// Alternative, Restriction, Behavior, Options, ActionSelector and the Decision it returns.
-// Restrictions and options are read by the scenario reader, so every kind of the build exists
-// here and the values mean what they mean in a scenario file.
+// What the behaviours of a decision say, in Python: Component, Domain, Alternative, Restriction,
+// Behavior (decisions.cpp has the rest). Alternatives and restrictions are read by the scenario
+// reader, so every kind of the build exists here and the values mean what they mean in a
+// scenario file.
 #include <pybind11/stl.h>
 
-#include <cstdint>
 #include <memory>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "convert.hpp"
-#include "intervote/arbiter/arbiter.hpp"
+#include "bindings.hpp"
 #include "intervote/builtins.hpp"
 #include "intervote/error.hpp"
 #include "intervote/io/json_input.hpp"
-#include "intervote/pipeline/action_selector.hpp"
 
 namespace intervote::python {
 
-namespace {
-
 using namespace pybind11::literals;
 using nlohmann::json;
-
-// A domain is shared by everything made for it (restrictions hold it).
-struct PyDomain {
-  std::shared_ptr<const Domain> domain;
-};
-
-struct PyRestriction {
-  RestrictionPtr restriction;
-  std::shared_ptr<const Domain> domain;  // the one it was made for
-};
-
-// A behaviour, and the domain its restrictions were made for (null: it has none).
-struct PyBehavior {
-  Behavior behavior;
-  std::shared_ptr<const Domain> domain;
-};
-
-struct PyOptions {
-  Options options;
-};
-
-struct PySelector {
-  std::shared_ptr<const ActionSelector> selector;
-};
-
-// What to_json needs besides the decision: the domain, the behaviours' names, the options.
-struct PyDecision {
-  Decision decision;
-  std::shared_ptr<const Domain> domain;
-  std::vector<std::string> names;
-  Options options;
-};
 
 bool same_domain(const Domain& a, const Domain& b) {
   if (&a == &b) return true;
@@ -74,16 +36,8 @@ py::tuple box_tuple(const Box& b) {
   return t;
 }
 
-py::tuple point_tuple(const Point& p) {
-  py::tuple t(p.size());
-  for (std::size_t c = 0; c < p.size(); ++c)
-    t[c] = p[c];
-  return t;
-}
-
-// A point: a dict by component name (every component required) or a sequence in domain order.
-// A value on a circular component is wrapped onto the circle as a scenario file's is
-// (heading 360 is 0); the range is checked by the library.
+// A value on a circular component is wrapped onto the circle as a scenario file's is (heading
+// 360 is 0); the range is checked by the library.
 Point read_point(const Domain& d, py::handle v, const std::string& field) {
   Point p;
   if (PyDict_Check(v.ptr())) {
@@ -110,6 +64,8 @@ Point read_point(const Domain& d, py::handle v, const std::string& field) {
     if (p[i] >= d[i].min && p[i] <= d[i].max) p[i] = wrap(d[i], p[i]);
   return p;
 }
+
+namespace {
 
 Component read_component(py::handle v, const std::string& field) {
   if (py::isinstance<Component>(v)) return v.cast<Component>();
@@ -143,59 +99,6 @@ std::string mode_text(const Restriction& r) {
   return "";
 }
 
-py::list agenda_of(const PyDecision& d) {
-  py::list out;
-  for (std::size_t i = 0; i < d.decision.agenda.size(); ++i) {
-    const AgendaItem& a = d.decision.agenda[i];
-    py::dict e;
-    e["id"] = i;
-    e["behavior"] = a.behavior;
-    e["from"] = d.names[a.behavior];
-    e["proposal"] = a.proposal;
-    e["piece"] = a.piece;
-    e["hull"] = box_tuple(a.hull);
-    e["kind"] = std::string(a.region->kind());
-    out.append(std::move(e));
-  }
-  return out;
-}
-
-py::dict to_dict(const PyDecision& d) {
-  Scenario s;
-  s.domain = d.domain;
-  s.options = d.options;
-  for (const std::string& n : d.names)
-    s.behaviors.push_back(Behavior{n, {}, {}});
-  return to_python(to_json(s, d.decision));
-}
-
-PyDecision decide(const PySelector& s, const std::vector<const PyBehavior*>& behaviors,
-                  py::handle current, std::optional<std::uint64_t> seed) {
-  const ActionSelector& selector = *s.selector;
-  const Domain& d = selector.domain();
-  PyDecision out;
-  out.domain = selector.domain_ptr();
-  out.options = selector.options();
-  std::vector<Behavior> bs;
-  bs.reserve(behaviors.size());
-  for (std::size_t b = 0; b < behaviors.size(); ++b) {
-    if (behaviors[b] == nullptr) throw InputError(element("behaviors", b), "is None");
-    if (behaviors[b]->domain && !same_domain(*behaviors[b]->domain, d))
-      throw InputError(member(element("behaviors", b), "restrictions"),
-                       "made for another domain than the selector's");
-    bs.push_back(behaviors[b]->behavior);
-    out.names.push_back(behaviors[b]->behavior.name);
-  }
-  std::optional<Point> at;
-  if (!current.is_none()) at = read_point(d, current, "current");
-  {
-    py::gil_scoped_release release;
-    thread_local Workspace workspace;  // one per thread: decisions in a loop reuse its buffers
-    out.decision = selector.decide(bs, at, seed ? *seed : selector.options().vote.seed, workspace);
-  }
-  return out;
-}
-
 template <class Made>
 py::list names_of(const Catalogue<ObjectEntry<Made>>& c) {
   py::list out;
@@ -206,7 +109,7 @@ py::list names_of(const Catalogue<ObjectEntry<Made>>& c) {
 
 }  // namespace
 
-void add_objects(py::module_& m) {
+void add_behaviors(py::module_& m) {
   py::class_<Component>(m, "Component",
                         "One component of the action: linear [min, max], or "
                         "circular with period max - min (a heading).")
@@ -334,10 +237,14 @@ void add_objects(py::module_& m) {
              if (name.empty()) throw InputError("name", "must not be empty");
              PyBehavior b;
              b.behavior.name = std::move(name);
-             if (py::isinstance<Alternative>(proposals))
-               b.behavior.proposals.push_back(proposals.cast<Alternative>());
-             else if (!proposals.is_none())
-               b.behavior.proposals = proposals.cast<std::vector<Alternative>>();
+             try {
+               if (py::isinstance<Alternative>(proposals))
+                 b.behavior.proposals.push_back(proposals.cast<Alternative>());
+               else if (!proposals.is_none())
+                 b.behavior.proposals = proposals.cast<std::vector<Alternative>>();
+             } catch (const py::cast_error&) {
+               throw InputError("proposals", "expected an Alternative, a list of them or None");
+             }
              for (std::size_t k = 0; k < restrictions.size(); ++k) {
                if (b.domain && !same_domain(*b.domain, *restrictions[k].domain))
                  throw InputError(element("restrictions", k),
@@ -365,105 +272,6 @@ void add_objects(py::module_& m) {
                                return out;
                              })
       .def_property_readonly("soft", [](const PyBehavior& b) { return b.behavior.soft; });
-
-  py::class_<PyOptions>(m, "Options",
-                        "The decision's options as a scenario's keys: Options({...}) or "
-                        "Options(method=\"median-after\", vote={\"tiebreak\": \"first\"}, ...); "
-                        "\"method\" a preset of the paper's (presets()), the others over it.")
-      .def(py::init([](py::handle settings, const py::kwargs& keywords) {
-             py::dict all;
-             if (!settings.is_none()) {
-               if (!PyDict_Check(settings.ptr()))
-                 throw InputError("options", "expected a dict of options");
-               all = py::dict(settings.cast<py::dict>());
-             }
-             for (const auto& [k, v] : keywords)
-               all[k] = v;
-             const json j = from_python(all, "");
-             json_in::expect_object(
-                 j, "",
-                 {"method", "alternatives", "indifference", "before", "split", "fallback",
-                  "agenda_cap", "preference", "vote", "select", "baseline"});
-             Options base;
-             if (j.contains("method"))
-               base = preset(json_in::string(j["method"], "method"), "method");
-             return PyOptions{reader().read_options(j, "", base)};
-           }),
-           "settings"_a = py::none())
-      .def_property_readonly(
-          "alternatives",
-          [](const PyOptions& o) { return std::string(to_string(o.options.alternatives)); })
-      .def_property_readonly(
-          "indifference",
-          [](const PyOptions& o) { return std::string(to_string(o.options.indifference)); })
-      .def_property_readonly(
-          "before", [](const PyOptions& o) { return std::string(to_string(o.options.before)); })
-      .def_property_readonly(
-          "split", [](const PyOptions& o) { return std::string(to_string(o.options.split)); })
-      .def_property_readonly("fallback", [](const PyOptions& o) { return o.options.fallback; })
-      .def_property_readonly("agenda_cap", [](const PyOptions& o) { return o.options.agenda_cap; })
-      .def_property_readonly(
-          "rule", [](const PyOptions& o) { return std::string(o.options.vote.rule->name()); })
-      .def_property_readonly(
-          "select", [](const PyOptions& o) { return std::string(o.options.select.method->name()); })
-      .def_property_readonly(
-          "baseline",
-          [](const PyOptions& o) {
-            return o.options.baseline ? py::object(py::str(std::string(o.options.baseline->name())))
-                                      : py::object(py::none());
-          })
-      .def_property_readonly("seed", [](const PyOptions& o) { return o.options.vote.seed; });
-
-  py::class_<PySelector>(m, "ActionSelector",
-                         "Algorithm 1 of the paper: ActionSelector(domain, options).decide("
-                         "behaviors, current=None, seed=None). Holds no state between decisions; "
-                         "decide releases the GIL, so threads decide in parallel.")
-      .def(py::init([](const PyDomain& d, const PyOptions& o) {
-             return PySelector{std::make_shared<const ActionSelector>(d.domain, o.options)};
-           }),
-           "domain"_a, "options"_a = PyOptions{})
-      .def_property_readonly("domain",
-                             [](const PySelector& s) { return PyDomain{s.selector->domain_ptr()}; })
-      .def_property_readonly("options",
-                             [](const PySelector& s) { return PyOptions{s.selector->options()}; })
-      .def("decide", &decide, "behaviors"_a, "current"_a = py::none(), "seed"_a = py::none(),
-           "One decision: the behaviours in order, the current action (a dict by component "
-           "name or a sequence in domain order, or None), the seed of the decision's generator "
-           "(None: the options' vote seed).");
-
-  py::class_<PyDecision>(m, "Decision",
-                         "Everything one decision produced; to_dict() is what `intervote decide` "
-                         "prints.")
-      .def_property_readonly("agenda", &agenda_of)
-      .def_property_readonly("ballots",
-                             [](const PyDecision& d) {
-                               std::vector<Ballot::Groups> out;
-                               for (const Ballot& b : d.decision.ballots)
-                                 out.push_back(b.order());
-                               return out;
-                             })
-      .def_property_readonly("measures", [](const PyDecision& d) { return d.decision.measures; })
-      .def_property_readonly("scores", [](const PyDecision& d) { return d.decision.scores; })
-      .def_property_readonly("winner", [](const PyDecision& d) { return d.decision.winner; })
-      .def_property_readonly("action",
-                             [](const PyDecision& d) {
-                               return d.decision.action
-                                          ? py::object(point_tuple(*d.decision.action))
-                                          : py::object(py::none());
-                             })
-      .def_property_readonly(
-          "vetoes",
-          [](const PyDecision& d) {
-            py::list out;
-            for (const Veto& v : d.decision.vetoes)
-              out.append(py::dict("behavior"_a = v.behavior, "restriction"_a = v.restriction,
-                                  "removed"_a = v.removed));
-            return out;
-          })
-      .def_property_readonly("undecided", [](const PyDecision& d) { return d.decision.undecided; })
-      .def_property_readonly("fallback", [](const PyDecision& d) { return d.decision.fallback; })
-      .def_property_readonly("locked", [](const PyDecision& d) { return d.decision.locked(); })
-      .def("to_dict", &to_dict, "The decision as `intervote decide` prints it.");
 
   m.def(
       "kinds",
