@@ -127,17 +127,19 @@ void add_errors(py::module_& m) {
   limit_error_type = make("intervote.LimitError",
                           "A documented limit was reached (e.g. the agenda cap); .field is None.",
                           py::make_tuple(py::handle(error_type)));
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const InputError& e) {
-      raise(input_error_type, e.what(), &e.field());
-    } catch (const LimitError& e) {
-      raise(limit_error_type, e.what(), nullptr);
-    } catch (const Error& e) {
-      raise(error_type, e.what(), nullptr);
-    }
-  });
+  // By value: pybind11's translator is a void (*)(std::exception_ptr).
+  py::register_exception_translator(
+      [](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
+        try {
+          if (p) std::rethrow_exception(p);
+        } catch (const InputError& e) {
+          raise(input_error_type, e.what(), &e.field());
+        } catch (const LimitError& e) {
+          raise(limit_error_type, e.what(), nullptr);
+        } catch (const Error& e) {
+          raise(error_type, e.what(), nullptr);
+        }
+      });
 }
 
 std::string read_text(const std::filesystem::path& file) {
