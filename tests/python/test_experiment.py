@@ -114,3 +114,12 @@ def test_config_and_errors(tmp_path):
     with pytest.raises(intervote.InputError) as e:
         intervote.read_runs(tmp_path / "missing.sqlite")
     assert e.value.field.endswith("missing.sqlite")
+
+
+def test_jobs_do_not_change_the_runs(traced, tmp_path):
+    db, _ = traced
+    other = tmp_path / "jobs.sqlite"
+    result = intervote.experiment(other, runs=3, methods=METHODS, rates=[10], seed=4, jobs=2)
+    assert result["computed"] == 6
+    assert comparable(intervote.read_runs(other, as_frame=False)) == comparable(
+        intervote.read_runs(db, as_frame=False))
