@@ -191,7 +191,7 @@ py::dict summary_row(const std::string& world, const experiment::SummaryRow& r) 
   d["success_pct"] = r.success_pct;
   d["mean_steps"] = r.mean_steps;
   d["locked_pct"] = r.locked_pct;
-  d["decision_us"] = r.decision_us;
+  d["decision_cpu_us"] = r.decision_cpu_us;
   d["smoothness"] = r.smoothness;
   d["clearance"] = r.clearance;
   return d;

@@ -17,7 +17,10 @@ def timing(column):
 
 
 def comparable(rows):
-    return [{k: v for k, v in r.items() if not timing(k)} for r in rows]
+    # Row ids follow the order runs were written in, which several jobs do not fix.
+    return sorted(({k: v for k, v in r.items() if not timing(k) and k not in ("id", "run_id")}
+                   for r in rows), key=lambda r: (r["method"], r["rate"], r["run"],
+                                                  r.get("step", 0)))
 
 
 @pytest.fixture(scope="module")
@@ -100,7 +103,7 @@ def test_without_pandas(traced, monkeypatch):
 def test_config_and_errors(tmp_path):
     db = tmp_path / "sweep.sqlite"
     config = {"worlds": [{"name": "short", "sim": {"step_limit": 40}},
-                         {"name": "edge", "sim": {"edge_as_obstacles": True}}],
+                         {"name": "edge", "sim": {"edge": "obstacle"}}],
               "methods": ["median-before"], "rates": [5], "runs": 1}
     result = intervote.experiment(db, config)
     assert [r["world"] for r in result["summary"]] == ["short", "edge"]
