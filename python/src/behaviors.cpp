@@ -151,6 +151,11 @@ void add_behaviors(py::module_& m) {
           "index",
           [](const PyDomain& d, const std::string& name) { return d.domain->index(name, name); },
           "name"_a, "The position of a component (InputError if none has that name).")
+      .def("__repr__",
+           [](const PyDomain& d) {
+             return "Domain(" + py::repr(py::cast(d.domain->components())).cast<std::string>() +
+                    ")";
+           })
       .def("__eq__",
            [](const PyDomain& a, const PyDomain& b) { return same_domain(*a.domain, *b.domain); });
 
@@ -271,7 +276,12 @@ void add_behaviors(py::module_& m) {
                                  out.push_back({r, b.domain});
                                return out;
                              })
-      .def_property_readonly("soft", [](const PyBehavior& b) { return b.behavior.soft; });
+      .def_property_readonly("soft", [](const PyBehavior& b) { return b.behavior.soft; })
+      .def("__repr__", [](const PyBehavior& b) {
+        return "<intervote.Behavior " + py::repr(py::str(b.behavior.name)).cast<std::string>() +
+               ": " + std::to_string(b.behavior.proposals.size()) + " proposals, " +
+               std::to_string(b.behavior.restrictions.size()) + " restrictions>";
+      });
 
   m.def(
       "kinds",

@@ -198,7 +198,15 @@ void add_decisions(py::module_& m) {
       .def_property_readonly("undecided", [](const PyDecision& d) { return d.decision.undecided; })
       .def_property_readonly("fallback", [](const PyDecision& d) { return d.decision.fallback; })
       .def_property_readonly("locked", [](const PyDecision& d) { return d.decision.locked(); })
-      .def("to_dict", &to_dict, "The decision as `intervote decide` prints it.");
+      .def("to_dict", &to_dict, "The decision as `intervote decide` prints it.")
+      .def("__repr__", [](const PyDecision& d) {
+        const Decision& x = d.decision;
+        return "<intervote.Decision " + std::to_string(x.agenda.size()) + " agenda entries, " +
+               (x.winner ? "winner " + std::to_string(*x.winner) + ", " : std::string()) +
+               (x.action ? "action " + py::repr(point_tuple(*x.action)).cast<std::string>()
+                         : std::string("locked")) +
+               ">";
+      });
 }
 
 }  // namespace intervote::python
