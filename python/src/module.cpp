@@ -127,8 +127,9 @@ void add_errors(py::module_& m) {
   limit_error_type = make("intervote.LimitError",
                           "A documented limit was reached (e.g. the agenda cap); .field is None.",
                           py::make_tuple(py::handle(error_type)));
-  // By value: pybind11's translator is a void (*)(std::exception_ptr).
-  py::register_exception_translator(
+  // This module's own (local) translator. By value: pybind11's translator is a
+  // void (*)(std::exception_ptr).
+  py::register_local_exception_translator(
       [](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
         try {
           if (p) std::rethrow_exception(p);
