@@ -5,7 +5,6 @@ import glob
 import json
 import os
 import struct
-import subprocess
 
 import pytest
 
@@ -33,12 +32,6 @@ def program():
     if not p:
         pytest.skip("no intervote program in this build (INTERVOTE_PROGRAM)")
     return p
-
-
-def run_program(program, *args):
-    """The program's standard output as parsed JSON."""
-    out = subprocess.run([program, *args], check=True, capture_output=True, text=True).stdout
-    return json.loads(out)
 
 
 def same(a, b, path="$"):

@@ -1,13 +1,15 @@
 """intervote.decide against the program: the same dict `intervote decide FILE` prints."""
 
+import glob
 import json
 import os
 import pathlib
+import subprocess
 
 import pytest
 
 import intervote
-from conftest import EXAMPLES, run_program, same, scenario_examples
+from conftest import EXAMPLES, same, scenario_examples
 
 
 def test_examples_are_found():
@@ -18,11 +20,19 @@ def test_examples_are_found():
         assert expected in names
 
 
-@pytest.mark.parametrize("path", scenario_examples(), ids=os.path.basename)
+@pytest.mark.parametrize("path", sorted(glob.glob(os.path.join(EXAMPLES, "*.json"))),
+                         ids=os.path.basename)
 def test_decide_equals_the_program(program, path):
-    expected = run_program(program, "decide", path)
     with open(path) as f:
         text = f.read()
+    r = subprocess.run([program, "decide", path], capture_output=True, text=True)
+    if r.returncode != 0:  # a ballot file: the same error, naming the same field
+        assert r.returncode == 2
+        with pytest.raises(intervote.InputError) as e:
+            intervote.decide(text)
+        assert r.stderr.strip() == "intervote: " + str(e.value)
+        return
+    expected = json.loads(r.stdout)
     same(intervote.decide(json.loads(text)), expected)  # a dict
     same(intervote.decide(text), expected)  # JSON text
     same(intervote.decide(pathlib.Path(path)), expected)  # a file
