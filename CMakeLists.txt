@@ -34,7 +34,7 @@ endif()
 # found (Debian: pybind11-dev python3-dev). The system's /usr/bin/python3 by default, not a pyenv
 # or virtualenv python3 first on PATH: its packages (python3-numpy, ...) are what scripts/setup
 # installs. -DPython3_EXECUTABLE=... builds for another.
-if(INTERVOTE_BUILD_EXPERIMENT AND (NOT DEFINED INTERVOTE_WITH_PYTHON OR INTERVOTE_WITH_PYTHON))
+if(NOT DEFINED INTERVOTE_WITH_PYTHON OR INTERVOTE_WITH_PYTHON)
   if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python of the intervote module")
   endif()
@@ -47,8 +47,13 @@ set(_intervote_python_found OFF)
 if(Python3_FOUND AND pybind11_FOUND)
   set(_intervote_python_found ON)
 endif()
+# On by default only where the experiment is built too: the module runs experiments.
+set(_intervote_python_default OFF)
+if(_intervote_python_found AND INTERVOTE_BUILD_EXPERIMENT)
+  set(_intervote_python_default ON)
+endif()
 option(INTERVOTE_WITH_PYTHON "Build the Python module intervote (needs pybind11 and Python's headers)"
-       ${_intervote_python_found})
+       ${_intervote_python_default})
 if(INTERVOTE_WITH_PYTHON AND NOT _intervote_python_found)
   message(FATAL_ERROR "INTERVOTE_WITH_PYTHON needs pybind11 and a Python 3 with its headers "
                       "(Debian: pybind11-dev python3-dev), or -DINTERVOTE_WITH_PYTHON=OFF")
