@@ -44,6 +44,10 @@ if(TARGET intervote_sim AND TARGET intervote_experiment)
   add_executable(intervote_record_workload record_workload.cpp)
   target_link_libraries(intervote_record_workload PRIVATE intervote::core intervote::io intervote_sim
                         intervote_experiment CLI11::CLI11 intervote_warnings)
+  # Every paper method on the same recorded situations (docs/results.md, fixed workload).
+  add_executable(intervote_fixed_workload fixed_workload.cpp)
+  target_link_libraries(intervote_fixed_workload PRIVATE intervote::core intervote_sim
+                        intervote_experiment CLI11::CLI11 intervote_warnings)
 endif()
 
 add_executable(intervote_bench_workload workload_benchmark.cpp)

@@ -71,7 +71,7 @@ std::vector<Situation> record(const iv::sim::SimConfig& config, std::size_t per_
 
 int run(int argc, char** argv) {
   CLI::App app{"Times every paper method on the same recorded grid-world situations"};
-  std::size_t per_rate = 20, repeat = 5;
+  std::size_t per_rate = 50, repeat = 5;
   std::uint64_t seed = 1;
   std::string out_path;
   app.add_option("--per-rate", per_rate, "situations recorded per method and change rate")
