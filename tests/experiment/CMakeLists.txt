@@ -46,3 +46,12 @@ experiment_test(test_experiment_growth_plot growth_plot_test.cpp)
 target_compile_definitions(test_experiment_growth_plot PRIVATE
   INTERVOTE_PYTHON="${INTERVOTE_PYTHON}"
   INTERVOTE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/benchmarks/plot_growth.py")
+
+# The paired statistics by hand, findings.py and plot_workload.py on a small sweep (pytest).
+if(TARGET intervote)
+  add_test(NAME experiment_findings
+           COMMAND ${INTERVOTE_PYTHON} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/test_findings.py)
+  set_tests_properties(experiment_findings PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "PYTHONDONTWRITEBYTECODE=1;INTERVOTE_PROGRAM=$<TARGET_FILE:intervote>;INTERVOTE_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
+endif()
