@@ -110,3 +110,21 @@ def test_plot_workload(tmp_path):
     line = next(l for l in r.stdout.splitlines() if l.startswith("| `no-indiff-1`"))
     cells = [c.strip() for c in line.split("|")]
     assert cells[4] == "14.50" and cells[6] == "-5.00"  # median of 5..24, the paired difference
+
+
+@needs_program
+def test_artefacts_both_ways(tmp_path):
+    db = tmp_path / "a.sqlite"
+    r = run(PROGRAM, "experiment", os.path.join(SOURCE, "benchmarks", "configs", "artefacts.json"),
+            "--db", str(db), "--runs", "2", "--rates", "5,25", "--trace", "--jobs", "2")
+    assert r.returncode == 0, r.stderr
+    out = run(PYTHON, os.path.join(SOURCE, "benchmarks", "artefacts.py"), str(db))
+    assert out.returncode == 0, out.stderr
+    rows = {l.split("|")[1].strip(): [c.strip() for c in l.split("|")[2:-1]]
+            for l in out.stdout.splitlines() if l.startswith("| `")}
+    # With the option no median heads south for want of a heading: a whole-circle median takes
+    # the current heading (180 only when the current heading is 180).
+    assert float(rows["`median-after/circle-current`"][1]) <= float(rows["`median-after`"][1])
+    assert len(rows) == 9  # six methods, then three paired rows
+    bad = run(PYTHON, os.path.join(SOURCE, "benchmarks", "artefacts.py"), str(tmp_path / "none"))
+    assert bad.returncode == 2
