@@ -120,11 +120,13 @@ def test_artefacts_both_ways(tmp_path):
     assert r.returncode == 0, r.stderr
     out = run(PYTHON, os.path.join(SOURCE, "benchmarks", "artefacts.py"), str(db))
     assert out.returncode == 0, out.stderr
+    first, paired_rows = out.stdout.split("Paired")
     rows = {l.split("|")[1].strip(): [c.strip() for c in l.split("|")[2:-1]]
-            for l in out.stdout.splitlines() if l.startswith("| `")}
+            for l in first.splitlines() if l.startswith("| `")}
     # With the option no median heads south for want of a heading: a whole-circle median takes
     # the current heading (180 only when the current heading is 180).
     assert float(rows["`median-after/circle-current`"][1]) <= float(rows["`median-after`"][1])
-    assert len(rows) == 9  # six methods, then three paired rows
+    assert len(rows) == 6
+    assert sum(1 for l in paired_rows.splitlines() if l.startswith("| `")) == 3
     bad = run(PYTHON, os.path.join(SOURCE, "benchmarks", "artefacts.py"), str(tmp_path / "none"))
     assert bad.returncode == 2
