@@ -5,11 +5,12 @@
 
 1. per method and change rate: runs, success %, mean steps to the target (successful runs),
    locked steps % of a run's steps (all, no action, blocked: means over runs), decision time
-   (mean over runs of each run's mean and of each run's median, microseconds);
+   (mean over runs of each run's median thread CPU time, and of its median wall time, µs);
 2. per method over all rates (every run weighted alike), with the mean agenda size;
-3. when a method X and its exact-X are both present: the box and the exact restriction side by
-   side, over all rates.
-Standard library only. Exit status 0, or 2 for an unusable database.
+3. when a method X and its polygon-X or exact-X are present: the box and the coupled
+   restrictions side by side over all rates, with paired tests (every method meets the same
+   worlds): Wilcoxon signed-rank on steps over all runs and on locked %, Holm over the table.
+Exit status 0, or 2 for an unusable database.
 """
 
 import argparse
@@ -25,11 +26,19 @@ PAPER_ORDER = ["no-indiff-1", "no-indiff-2", "product", "median-before", "median
                "one-of-result"]
 
 
+VERSIONS = ["polygon-", "exact-"]  # the coupled restriction's forms, after the box
+
+
+def version_of(m):
+    return next((v for v in VERSIONS if m.startswith(v)), "")
+
+
 def order(methods):
     def key(m):
-        base = m[len("exact-"):] if m.startswith("exact-") else m
+        v = version_of(m)
+        base = m[len(v):]
         rank = PAPER_ORDER.index(base) if base in PAPER_ORDER else len(PAPER_ORDER)
-        return (m.startswith("exact-"), rank, m)
+        return (VERSIONS.index(v) + 1 if v else 0, rank, m)
     return sorted(methods, key=key)
 
 
@@ -43,7 +52,7 @@ def fmt(v, digits=1):
 
 class Stats:
     def __init__(self, runs):
-        # runs: (success, steps, no_action, blocked, us_mean, us_median, agenda_mean)
+        # runs: (success, steps, no_action, blocked, cpu_median, wall_median, agenda_mean, ...)
         self.n = len(runs)
         self.success = 100.0 * sum(1 for r in runs if r[0]) / self.n
         self.steps = mean([r[1] for r in runs if r[0]])
@@ -51,7 +60,7 @@ class Stats:
         self.locked = mean([100.0 * (r[2] + r[3]) / r[1] for r in runs])
         self.no_action = mean([100.0 * r[2] / r[1] for r in runs])
         self.blocked = mean([100.0 * r[3] / r[1] for r in runs])
-        self.us_mean = mean([r[4] for r in runs])
+        self.cpu_median = mean([r[4] for r in runs])
         self.us_median = mean([r[5] for r in runs])
         self.agenda = mean([r[6] for r in runs])
 
@@ -78,8 +87,8 @@ def load(path, wanted, world=None):
     groups = {}
     for method, rate, *rest in db.execute(
             "SELECT method, rate, success, steps, locked_no_action, locked_blocked, "
-            "decision_us_mean, decision_us_median, agenda_mean FROM runs WHERE experiment = ? "
-            "AND steps > 0", (experiment,)):
+            "decision_cpu_us_median, decision_us_median, agenda_mean, run, world_seed FROM runs "
+            "WHERE experiment = ? AND steps > 0", (experiment,)):
         groups.setdefault(method, {}).setdefault(rate, []).append(
             (bool(rest[0]), *rest[1:]))
     if not groups:
@@ -103,40 +112,58 @@ def main(argv):
 
     print(f"Experiment {experiment} of `{args.database}`.\n")
     print("| method | rate % | runs | success % | steps | locked % | no action % | blocked % "
-          "| decision µs (mean) | decision µs (median) |")
+          "| decision CPU µs | decision wall µs |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for m in methods:
         for r in sorted(groups[m]):
             s = Stats(groups[m][r])
             print(f"| `{m}` | {rate_text(r)} | {s.n} | {fmt(s.success)} | {fmt(s.steps)} | "
                   f"{fmt(s.locked)} | {fmt(s.no_action)} | {fmt(s.blocked)} | "
-                  f"{fmt(s.us_mean)} | {fmt(s.us_median)} |")
+                  f"{fmt(s.cpu_median)} | {fmt(s.us_median)} |")
 
     print("\nOver all rates:\n")
     print("| method | runs | success % | steps | locked % | no action % | blocked % "
-          "| decision µs (mean) | decision µs (median) | agenda |")
+          "| decision CPU µs | decision wall µs | agenda |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     overall = {}
     for m in methods:
         s = overall[m] = Stats([run for runs in groups[m].values() for run in runs])
         print(f"| `{m}` | {s.n} | {fmt(s.success)} | {fmt(s.steps)} | {fmt(s.locked)} | "
-              f"{fmt(s.no_action)} | {fmt(s.blocked)} | {fmt(s.us_mean)} | "
+              f"{fmt(s.no_action)} | {fmt(s.blocked)} | {fmt(s.cpu_median)} | "
               f"{fmt(s.us_median)} | {fmt(s.agenda)} |")
 
-    pairs = [m for m in methods if not m.startswith("exact-") and "exact-" + m in groups]
-    if pairs:
-        print("\nBox against exact restriction, over all rates:\n")
-        print("| method | runs box / exact | success % | steps | locked % | no action % "
-              "| blocked % | decision µs (median) |")
+    bases = [m for m in methods if not version_of(m) and any(v + m in groups for v in VERSIONS)]
+    if bases:
+        from paired_stats import fmt_p, holm, paired, wilcoxon
+        print("\nThe box against the coupled restrictions, over all rates (box → polygon → exact; "
+              "a form not run is left out):\n")
+        print("| method | runs | success % | steps | locked % | no action % | blocked % "
+              "| decision CPU µs |")
         print("|---|---:|---:|---:|---:|---:|---:|---:|")
-        for m in pairs:
-            b, e = overall[m], overall["exact-" + m]
-            def both(x, y, digits=1):
-                return f"{fmt(x, digits)} → {fmt(y, digits)}"
-            print(f"| `{m}` | {b.n} / {e.n} | {both(b.success, e.success)} | "
-                  f"{both(b.steps, e.steps)} | {both(b.locked, e.locked)} | "
-                  f"{both(b.no_action, e.no_action)} | {both(b.blocked, e.blocked)} | "
-                  f"{both(b.us_median, e.us_median, 0)} |")
+        tests = []
+        for m in bases:
+            forms = [m] + [v + m for v in VERSIONS if v + m in groups]
+            st = [overall[f] for f in forms]
+            def chain(attr, digits=1):
+                return " → ".join(fmt(getattr(x, attr), digits) for x in st)
+            print(f"| `{m}` ({', '.join(version_of(f).rstrip('-') or 'box' for f in forms)}) | "
+                  f"{' / '.join(str(x.n) for x in st)} | {chain('success')} | {chain('steps')} | "
+                  f"{chain('locked')} | {chain('no_action')} | {chain('blocked')} | "
+                  f"{chain('cpu_median', 0)} |")
+            keyed = {f: {(r, run[8]): {"world_seed": run[9], "steps": run[1],
+                                       "locked": 100.0 * (run[2] + run[3]) / run[1]}
+                         for r, runs in groups[f].items() for run in runs} for f in forms}
+            for f in forms[1:]:
+                for measure in ("steps", "locked"):
+                    x, y = paired(keyed[f], keyed[m], lambda row: row[measure])
+                    tests.append((f, m, measure, sum(x) / len(x) - sum(y) / len(y), len(x),
+                                  wilcoxon(x, y)))
+        print("\nPaired (the same worlds): form − box, Wilcoxon signed-rank, Holm over the "
+              "table. Steps over all runs (a failure counts the step limit).\n")
+        print("| form | box | measure | pairs | mean difference | Holm p |")
+        print("|---|---|---|---:|---:|---:|")
+        for (f, m, measure, d, n, _), adj in zip(tests, holm([t[-1] for t in tests])):
+            print(f"| `{f}` | `{m}` | {measure} | {n} | {d:+.2f} | {fmt_p(adj)} |")
     return 0
 
 

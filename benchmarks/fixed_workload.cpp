@@ -4,7 +4,7 @@
 // and the obstacle cells it perceives. They are recorded from default-config episodes of the
 // paper's six methods (--per-rate decisions of each method and rate, from the first runs); then
 // every method builds its behaviours from each situation and decides it --repeat times with one
-// workspace, keeping the median thread CPU time.
+// workspace, keeping the median thread CPU time (less the clock's own cost, thread_clock.hpp).
 //
 //   intervote_fixed_workload [--per-rate N] [--repeat R] [--seed S] OUT.csv
 //
@@ -94,8 +94,8 @@ int run(int argc, char** argv) {
     std::vector<std::int64_t> ns(repeat);
     for (std::size_t i = 0; i < situations.size(); ++i) {
       const Situation& s = situations[i];
-      const std::vector<iv::Behavior> behaviors = iv::sim::make_behaviors(
-          config, method, domain, s.agent, s.target, s.perceived);
+      const std::vector<iv::Behavior> behaviors =
+          iv::sim::make_behaviors(config, method, domain, s.agent, s.target, s.perceived);
       const iv::Point current{s.agent.speed, s.agent.heading};
       std::size_t agenda = 0;
       for (std::size_t r = 0; r < repeat; ++r) {
@@ -105,8 +105,8 @@ int run(int argc, char** argv) {
         agenda = d.agenda.size();
       }
       std::nth_element(ns.begin(), ns.begin() + static_cast<std::ptrdiff_t>(repeat / 2), ns.end());
-      out << i << ',' << name << ',' << agenda << ','
-          << static_cast<double>(ns[repeat / 2]) / 1000 << '\n';
+      out << i << ',' << name << ',' << agenda << ',' << iv::thread_cpu_us(0, ns[repeat / 2])
+          << '\n';
     }
   }
   if (!out) {

@@ -161,13 +161,15 @@ StepRecord Episode::step() {
   rec.current = current;
   rec.decision_seed = stream_seed(seeds_.decisions, kDecision, steps_);
 
-  const std::int64_t c0 = thread_cpu_ns();
+  // The CPU clock inside the wall clock: its readings cost about a microsecond where it is a
+  // system call, which thread_cpu_us takes off; the wall time includes them.
   const auto t0 = std::chrono::steady_clock::now();
+  const std::int64_t c0 = thread_cpu_ns();
   const Decision d = selector_.decide(behaviors_, current, rec.decision_seed, workspace_);
-  const auto t1 = std::chrono::steady_clock::now();
   const std::int64_t c1 = thread_cpu_ns();
+  const auto t1 = std::chrono::steady_clock::now();
   rec.decision_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
-  rec.decision_cpu_us = static_cast<double>(c1 - c0) / 1000;
+  rec.decision_cpu_us = thread_cpu_us(c0, c1);
   rec.agenda = d.agenda.size();
   rec.perceived = perceived.size();
   rec.action = d.action;

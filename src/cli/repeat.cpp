@@ -112,7 +112,8 @@ nlohmann::ordered_json time_decisions(const ActionSelector& selector, const Scen
   for (std::size_t k = 1; k <= times; ++k) {
     const std::int64_t start = thread_cpu_ns();
     const Decision d = selector.decide(s.behaviors, s.current, seed, workspace);
-    ns.push_back(thread_cpu_ns() - start);  // d is freed after: not part of the decision
+    // d is freed after: not part of the decision; nor is the clock's own cost.
+    ns.push_back(std::max<std::int64_t>(thread_cpu_ns() - start - thread_clock_cost_ns(), 0));
     if (auto field = first_difference(reference, d))
       throw Error("decide --repeat: repetition " + std::to_string(k) + " of " +
                   std::to_string(times) + " differs from the decision printed, in " + *field +
