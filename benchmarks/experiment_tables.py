@@ -150,7 +150,7 @@ def main(argv):
                   f"{' / '.join(str(x.n) for x in st)} | {chain('success')} | {chain('steps')} | "
                   f"{chain('locked')} | {chain('no_action')} | {chain('blocked')} | "
                   f"{chain('cpu_median', 0)} |")
-            keyed = {f: {(r, run[8]): {"world_seed": run[9], "steps": run[1],
+            keyed = {f: {(r, run[7]): {"world_seed": run[8], "steps": run[1],
                                        "locked": 100.0 * (run[2] + run[3]) / run[1]}
                          for r, runs in groups[f].items() for run in runs} for f in forms}
             for f in forms[1:]:
