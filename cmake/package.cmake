@@ -69,6 +69,7 @@ intervote_component(linear TARGETS intervote_linear PACKAGES "Eigen3|3.3|NO_MODU
 intervote_component(cgal TARGETS intervote_cgal intervote_cgal_exact PACKAGES CGAL)
 intervote_component(nlopt TARGETS intervote_nlopt PACKAGES "NLopt|2.7")
 intervote_component(builtins TARGETS intervote_builtins)
+intervote_component(draw TARGETS intervote_draw)
 intervote_component(sim TARGETS intervote_sim)
 intervote_component(experiment TARGETS intervote_experiment PACKAGES SQLite3)
 intervote_component(cli TARGETS intervote)  # the program, as intervote::intervote

@@ -5,6 +5,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 add_library(intervote_io
   src/ballot_file.cpp
   src/json_input.cpp
+  src/region_json.cpp
   src/registry.cpp
   src/scenario.cpp
 )

@@ -22,6 +22,7 @@ add_library(intervote_core
   region/connected.cpp
   region/median.cpp
   region/paved_region.cpp
+  region/region_shape.cpp
   restriction/box_restriction.cpp
   restriction/distances.cpp
   restriction/feasible.cpp

@@ -9,6 +9,7 @@ add_library(intervote_cgal
   src/polygon_region_algebra.cpp
   src/polygon_region_pieces.cpp
   src/polygon_region_points.cpp
+  src/polygon_region_shape.cpp
   src/polygon_restriction.cpp
   src/region_support.cpp
   src/scenario.cpp

@@ -9,6 +9,7 @@ add_library(intervote_linear
   src/polygon2.cpp
   src/polytope.cpp
   src/polytope_region.cpp
+  src/polytope_region_shape.cpp
   src/polytope_support.cpp
   src/scenario.cpp
 )

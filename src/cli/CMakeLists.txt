@@ -5,7 +5,7 @@ add_executable(intervote main.cpp input.cpp decide.cpp vote.cpp experiment.cpp
                          jsonl.cpp options.cpp repeat.cpp sweep.cpp)
 # The program knows every kind of every solver this build has through intervote::builtins.
 target_link_libraries(intervote PRIVATE intervote::core intervote::io intervote::builtins
-                      intervote::sim intervote::experiment CLI11::CLI11 intervote_warnings)
+                      intervote::draw intervote::sim intervote::experiment CLI11::CLI11 intervote_warnings)
 # `experiment --mpi`: MPI stays the program's, PRIVATE, out of every library and the package.
 if(INTERVOTE_WITH_MPI)
   target_sources(intervote PRIVATE mpi_sweep.cpp)

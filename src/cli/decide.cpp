@@ -1,5 +1,6 @@
 #include "decide.hpp"
 
+#include <array>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -9,29 +10,43 @@
 #include "help.hpp"
 #include "input.hpp"
 #include "intervote/builtins.hpp"
+#include "intervote/draw/decision_svg.hpp"
 #include "intervote/error.hpp"
+#include "intervote/io/region_json.hpp"
 #include "intervote/pipeline/action_selector.hpp"
 #include "repeat.hpp"
 
 namespace intervote::cli {
 
-nlohmann::ordered_json decide_scenario(const Scenario& s, Workspace& workspace,
-                                       std::size_t repeat) {
+nlohmann::ordered_json decide_scenario(const Scenario& s, Workspace& workspace, std::size_t repeat,
+                                       const DecideExtras& extras) {
   const ActionSelector selector(s.domain, s.options);
   const Decision d =
       selector.decide(s.behaviors, s.current, selector.options().vote.seed, workspace);
   nlohmann::ordered_json out = to_json(s, d);
+  if (extras.regions) add_regions(s, d, out);
   if (repeat > 0) out["timing"] = time_decisions(selector, s, d, repeat, workspace);
+  if (extras.seen) extras.seen(d);
   return out;
 }
 
 namespace {
 
-int decide_stream(const std::string& file, const ScenarioReader& reader) {
-  if (file == "-") return decide_lines(std::cin, std::cout, reader, "<stdin>");
+int decide_stream(const std::string& file, const ScenarioReader& reader,
+                  const DecideExtras& extras) {
+  if (file == "-") return decide_lines(std::cin, std::cout, reader, "<stdin>", extras);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file, "cannot open file");
-  return decide_lines(in, std::cout, reader, file);
+  return decide_lines(in, std::cout, reader, file, extras);
+}
+
+// "A,B" as two component names (checked against the domain by decision_svg).
+std::array<std::string, 2> parse_plane(const std::string& text) {
+  const std::size_t comma = text.find(',');
+  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos || comma == 0 ||
+      comma + 1 == text.size())
+    throw InputError("--plane", "expected two component names A,B, got '" + text + "'");
+  return {text.substr(0, comma), text.substr(comma + 1)};
 }
 
 }  // namespace
@@ -41,6 +56,9 @@ Command add_decide(CLI::App& app) {
   auto pretty = std::make_shared<bool>(false);
   auto jsonl = std::make_shared<bool>(false);
   auto repeat = std::make_shared<std::string>();
+  auto regions = std::make_shared<bool>(false);
+  auto svg = std::make_shared<std::string>();
+  auto plane = std::make_shared<std::string>();
   CLI::App* sub = app.add_subcommand(
       "decide",
       "Run one decision (Algorithm 1) on a scenario and print it as JSON: agenda, ballots, "
@@ -64,17 +82,50 @@ Command add_decide(CLI::App& app) {
                 "some line), the gravest")
       ->excludes(pretty_opt)
       ->excludes(repeat_opt);
+  sub->add_flag("--regions", *regions,
+                "add each agenda entry's exact region as \"region\": boxes, polygons with holes, "
+                "polytopes' half-spaces, or a paving's cells marked inside or boundary (see "
+                "docs/scenario-format.md)");
+  CLI::Option* svg_opt = sub->add_option(
+      "--svg", *svg,
+      "also draw the decision into OUT.svg: the action space in the plane of two components "
+      "(polar for a circular heading and a linear speed), proposals, restrictions, the agenda's "
+      "pieces coloured by score, the winner, the action and the current action (see "
+      "docs/visualisation.md)");
+  svg_opt->type_name("OUT.svg");
+  sub->add_option("--plane", *plane,
+                  "the two components --svg draws (required over more than two components)")
+      ->type_name("A,B")
+      ->needs(svg_opt);
+  CLI::Option* jsonl_opt = sub->get_option("--jsonl");
+  svg_opt->excludes(jsonl_opt);
   sub->footer(kinds_help(builtin_registry()));
-  return {sub, [file, pretty, jsonl, repeat, repeat_opt] {
+  return {sub, [file, pretty, jsonl, repeat, repeat_opt, regions, svg, svg_opt, plane] {
             // Checked before the input is read: a bad count should not wait on standard input.
             const std::size_t times = repeat_opt->count() > 0 ? parse_repeat(*repeat) : 0;
+            DecideExtras extras{*regions, {}};
+            draw::SvgOptions svg_options;
+            if (!plane->empty()) svg_options.plane = parse_plane(*plane);
             const ScenarioReader reader(builtin_registry());
-            if (*jsonl) return decide_stream(*file, reader);
+            if (*jsonl) return decide_stream(*file, reader, extras);
             const Scenario s = reader.parse(read_input(*file));
+            std::string picture;
+            if (svg_opt->count() > 0)
+              extras.seen = [&](const Decision& d) {
+                try {
+                  picture = draw::decision_svg(s, d, svg_options);
+                } catch (const InputError& e) {  // the library's "plane" is the option here
+                  if (e.field() != "plane") throw;
+                  throw InputError("--plane", std::string(e.what()).substr(e.field().size() + 2));
+                }
+              };
             // A fresh workspace, as decide without one makes for the call: the same decision,
             // and the repetitions then reuse its grown buffers.
             Workspace workspace;
-            std::cout << decide_scenario(s, workspace, times).dump(*pretty ? 2 : -1) << '\n';
+            const std::string out =
+                decide_scenario(s, workspace, times, extras).dump(*pretty ? 2 : -1);
+            if (svg_opt->count() > 0) write_file(*svg, picture);
+            std::cout << out << '\n';
             return 0;
           }};
 }

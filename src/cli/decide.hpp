@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <istream>
 #include <ostream>
 
@@ -11,10 +12,17 @@
 
 namespace intervote::cli {
 
+// What `decide` adds to a decision: each agenda entry's region (--regions); `seen`, when set,
+// is handed the decision itself (--svg draws it).
+struct DecideExtras {
+  bool regions = false;
+  std::function<void(const Decision&)> seen;
+};
+
 // The decision on `s` as `decide` prints it (to_json), made on `workspace`; with repeat > 0,
 // decided that many more times and timed (`decide --repeat`, repeat.hpp).
 nlohmann::ordered_json decide_scenario(const Scenario& s, Workspace& workspace,
-                                       std::size_t repeat = 0);
+                                       std::size_t repeat = 0, const DecideExtras& extras = {});
 
 // `decide --jsonl`: one scenario per line of `in`, one line on `out` per scenario, in order:
 // the decision, or {"error": {"line", "status", "field", "message"}} for a line that fails (the
@@ -23,6 +31,6 @@ nlohmann::ordered_json decide_scenario(const Scenario& s, Workspace& workspace,
 // (invalid input). A line longer than the input limit (kMaxInputMiB) is a limit on that line.
 // Throws InputError on `name` (the input's name) only when `in` itself cannot be read.
 int decide_lines(std::istream& in, std::ostream& out, const ScenarioReader& reader,
-                 const std::string& name);
+                 const std::string& name, const DecideExtras& extras = {});
 
 }  // namespace intervote::cli

@@ -45,4 +45,11 @@ std::string read_input(const std::string& path) {
   return read_stream(in, path);
 }
 
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (out) out << text;
+  if (out) out.close();
+  if (!out) throw InputError(path, "cannot write file");
+}
+
 }  // namespace intervote::cli

@@ -13,4 +13,8 @@ inline constexpr std::size_t kMaxInputMiB = 256;
 // fast instead of exhausting memory. Other failures are InputErrors naming the file.
 std::string read_input(const std::string& path);
 
+// Writes `text` to the file at `path` (replacing it); an InputError naming the file when it
+// cannot be written.
+void write_file(const std::string& path, const std::string& text);
+
 }  // namespace intervote::cli

@@ -57,7 +57,7 @@ int gravity(int status) {
 }  // namespace
 
 int decide_lines(std::istream& in, std::ostream& out, const ScenarioReader& reader,
-                 const std::string& name) {
+                 const std::string& name, const DecideExtras& extras) {
   Workspace workspace;  // one for the stream: its buffers grow to the largest scenario
   int status = 0;
   std::string text;
@@ -75,7 +75,7 @@ int decide_lines(std::istream& in, std::ostream& out, const ScenarioReader& read
     try {
       if (kind == Line::too_long)
         throw LimitError("line longer than the limit of " + std::to_string(kMaxInputMiB) + " MiB");
-      result = decide_scenario(reader.parse(text), workspace).dump();
+      result = decide_scenario(reader.parse(text), workspace, 0, extras).dump();
     } catch (const InputError& e) {
       failed = 2;
       const std::string what = e.what();

@@ -32,6 +32,7 @@ class BoxRegion final : public Region {
   RegionPtr forbid(const Box& r) const override;
   std::optional<Point> sample(Rng& rng) const override;
   std::optional<Point> nearest(const Point& x) const override;
+  RegionShape shape() const override;
   const BoxList* as_boxes() const override { return &boxes_; }
 
  private:

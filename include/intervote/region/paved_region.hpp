@@ -49,6 +49,7 @@ class PavedRegion final : public Region {
   RegionPtr constrain(const RestrictionPtr& r) const override;
   std::optional<Point> sample(Rng& rng) const override;
   std::optional<Point> nearest(const Point& x) const override;
+  RegionShape shape() const override;
 
  private:
   struct Slice {};  // tag: a piece of an existing paving, cells already judged

@@ -10,6 +10,7 @@
 
 #include "intervote/geometry/box.hpp"
 #include "intervote/geometry/domain.hpp"
+#include "intervote/region/region_shape.hpp"
 
 namespace intervote {
 
@@ -94,6 +95,10 @@ class Region : public std::enable_shared_from_this<Region> {
   // returned is one contains() holds, so a set that holds no double point (an exact polygon
   // sliver thinner than rounding) gives nullopt from both, though it is not empty().
   virtual std::optional<Point> nearest(const Point& x) const = 0;
+
+  // The set in plain numbers (region_shape.hpp), for tools that export or draw it. Each kind
+  // gives its own exact representation; by default, the hulls of the cells (not exact).
+  virtual RegionShape shape() const;
 
  private:
   std::shared_ptr<const Domain> domain_;

@@ -83,6 +83,7 @@ class PolygonRegion final : public Region {
   RegionPtr forbid(const Box& r) const override;
   std::optional<Point> sample(Rng& rng) const override;
   std::optional<Point> nearest(const Point& x) const override;
+  RegionShape shape() const override;
 
  private:
   RegionPtr make(std::vector<Cell> cells, std::vector<Thin> thin) const;

@@ -68,6 +68,7 @@ class PolytopeRegion final : public Region {
   // The projection (onto the exact polygon over one or two coupled components, by alternating
   // projections over more), rounded to a double point the region holds.
   std::optional<Point> nearest(const Point& x) const override;
+  RegionShape shape() const override;
 
  private:
   std::vector<Polytope> parts_;
