@@ -135,30 +135,43 @@ std::string decision_svg(const Scenario& s, const Decision& dec, const SvgOption
                       "\" fill=\"url(#h" + id + ")\" mask=\"url(#m" + id + ")\"/>\n";
     }
   }
-  // The agenda's pieces, filled by score, edged in their proposer's colour, numbered.
+  // The agenda's pieces, filled by score, edged in their proposer's colour, numbered. Edges are
+  // stroked outside the piece only (masked by its interior), so the cells a piece is made of
+  // show as one set, and a piece of lower dimension (a segment, a point) as a full line.
+  std::string edges, ids;
   for (std::size_t i = 0; i < dec.agenda.size(); ++i) {
     const AgendaItem& item = dec.agenda[i];
     const PlaneShape shape = plane_shape(view, d, item.region->shape());
     projected = projected || shape.projected;
     const std::string path = view.path(shape.rings);
-    pieces += "<path class=\"piece\" data-id=\"" + std::to_string(i) + "\" data-from=\"" +
+    const std::string id = std::to_string(i);
+    defs += "<mask id=\"p" + id +
+            "\" maskUnits=\"userSpaceOnUse\" x=\"0\" y=\"0\" width=\"100%\" height=\"100%\">"
+            "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/><path fill=\"#000\" "
+            "fill-rule=\"evenodd\" d=\"" +
+            path + "\"/></mask>\n";
+    pieces += "<path class=\"piece\" data-id=\"" + id + "\" data-from=\"" +
               escape(s.behaviors[item.behavior].name) + "\"" +
               (i < dec.scores.size() ? " data-score=\"" + num(dec.scores[i], -1) + "\"" : "") +
               " d=\"" + path + "\" fill=\"" + score_colour(t[i]) +
-              "\" fill-opacity=\"0.8\" fill-rule=\"evenodd\" stroke=\"" +
-              behavior_colour(item.behavior) +
-              "\" stroke-width=\"1.2\" stroke-linecap=\"round\" stroke-linejoin=\"round\"/>\n";
+              "\" fill-opacity=\"0.9\" fill-rule=\"evenodd\"/>\n";
+    edges += "<path class=\"piece-edge\" data-id=\"" + id + "\" d=\"" + path +
+             "\" fill=\"none\" stroke=\"" + behavior_colour(item.behavior) +
+             "\" stroke-width=\"2.6\" stroke-linecap=\"round\" stroke-linejoin=\"round\" "
+             "mask=\"url(#p" +
+             id + ")\"/>\n";
     const Box& h = item.hull;
     Point mid = midpoint(d, h);
     const auto p = view.at({mid[cu], mid[cv]});
-    pieces += "<text class=\"piece-id\" x=\"" + num(p[0]) + "\" y=\"" + num(p[1] + 4) +
-              "\" text-anchor=\"middle\" font-size=\"11\" font-weight=\"bold\" fill=\"#000\" "
-              "stroke=\"#fff\" stroke-width=\"2.5\" paint-order=\"stroke\">" +
-              std::to_string(i) + "</text>\n";
+    ids += "<text class=\"piece-id\" x=\"" + num(p[0]) + "\" y=\"" + num(p[1] + 4) +
+           "\" text-anchor=\"middle\" font-size=\"11\" font-weight=\"bold\" fill=\"#000\" "
+           "stroke=\"#fff\" stroke-width=\"2.5\" paint-order=\"stroke\">" +
+           id + "</text>\n";
     if (dec.winner && *dec.winner == i)
-      winner = "<path class=\"winner\" data-id=\"" + std::to_string(i) + "\" d=\"" + path +
-               "\" fill=\"none\" fill-rule=\"evenodd\" stroke=\"#000\" stroke-width=\"2.8\" "
-               "stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
+      winner = "<path class=\"winner\" data-id=\"" + id + "\" d=\"" + path +
+               "\" fill=\"none\" stroke=\"#000\" stroke-width=\"5.6\" "
+               "stroke-linejoin=\"round\" stroke-linecap=\"round\" mask=\"url(#p" +
+               id + ")\"/>\n";
   }
   // Proposals: dashed outlines in the behaviour's colour (indifference spans the component).
   for (std::size_t b = 0; b < nb; ++b)
@@ -286,7 +299,8 @@ std::string decision_svg(const Scenario& s, const Decision& dec, const SvgOption
   if (!o.title.empty()) svg += line(16, 24, o.title, " font-size=\"14\" font-weight=\"bold\"");
   svg += "<g class=\"plot\"" + view.mapping_attributes() + ">\n" + view.axes() +
          "<g class=\"restrictions\">\n" + restrictions + "</g>\n<g class=\"pieces\">\n" + pieces +
-         "</g>\n<g class=\"proposals\">\n" + proposals + "</g>\n" + winner + markers + "</g>\n";
+         edges + "</g>\n<g class=\"proposals\">\n" + proposals + "</g>\n" + winner + ids + markers +
+         "</g>\n";
   svg += legend + cap + "</svg>\n";
   return svg;
 }

@@ -127,7 +127,10 @@ std::string PlaneView::axes() const {
       const double rho = r_ * (t - cr.min) / cr.width();
       if (rho <= 0) continue;
       s += "<circle cx=\"" + num(cx_) + "\" cy=\"" + num(cy_) + "\" r=\"" + num(rho) + "\"/>\n";
-      labels += text(cx_ + 3, cy_ - rho - 2, label(t), "start", " fill-opacity=\"0.8\"");
+      // Along a ray between two spokes, clear of the angle labels.
+      const double th = 2 * std::numbers::pi * 5 / 16;
+      labels += text(cx_ + rho * std::sin(th) + 2, cy_ - rho * std::cos(th) - 3, label(t), "start",
+                     " fill-opacity=\"0.8\"");
     }
     for (int k = 0; k < 8; ++k) {  // spokes every eighth of the circle
       const double a = ca.min + ca.width() * k / 8;
@@ -139,7 +142,7 @@ std::string PlaneView::axes() const {
                      "middle");
     }
     labels +=
-        text(cx_ + 3, cy_ - r_ - 22, cr.name + " (radius)", "start", " font-style=\"italic\"");
+        text(cx_ + r_ + 4, cy_ - r_ + 4, cr.name + " (radius)", "end", " font-style=\"italic\"");
     labels += text(cx_ + r_ + 4, cy_ + r_ + 4, ca.name + " (clockwise from up)", "end",
                    " font-style=\"italic\"");
   } else {
