@@ -23,6 +23,7 @@ add_subdirectory(unit)
 # Each suite follows what the build has (INTERVOTE_BUILD_SIM, _EXPERIMENT, _CLI).
 if(TARGET intervote)
   add_subdirectory(cli)
+  add_subdirectory(draw)
 endif()
 if(TARGET intervote_sim)
   add_subdirectory(sim)
@@ -45,7 +46,7 @@ endif()
 # disabled; then, in uninstrumented builds, a core-only configure of the project installed (no
 # nlohmann_json, no SQLite in its package files). See tests/consumer/run_consumer.cmake.
 set(INTERVOTE_TEST_COMPONENTS core)
-foreach(component io linear cgal nlopt builtins sim experiment)
+foreach(component io linear cgal nlopt builtins draw sim experiment)
   if(TARGET intervote_${component})
     string(APPEND INTERVOTE_TEST_COMPONENTS ",${component}")
   endif()

@@ -17,6 +17,8 @@
 #include <intervote/nlopt/scenario.hpp>
 #elif defined(INTERVOTE_CONSUMER_BUILTINS)
 #include <intervote/builtins.hpp>
+#elif defined(INTERVOTE_CONSUMER_DRAW)
+#include <intervote/draw/decision_svg.hpp>
 #elif defined(INTERVOTE_CONSUMER_SIM)
 #include <intervote/sim/config.hpp>
 #elif defined(INTERVOTE_CONSUMER_EXPERIMENT)
@@ -48,6 +50,15 @@ int decide(intervote::Registry registry, const char* forbid) {
     std::fprintf(stderr, "unexpected decision\n");
     return 1;
   }
+#if defined(INTERVOTE_CONSUMER_DRAW)
+  // The decision drawn: its one agenda piece and the winner's outline.
+  const std::string svg = draw::decision_svg(s, d);
+  if (svg.find("class=\"piece\"") == std::string::npos ||
+      svg.find("class=\"winner\"") == std::string::npos) {
+    std::fprintf(stderr, "unexpected picture\n");
+    return 1;
+  }
+#endif
   return 0;
 }
 #endif
@@ -58,6 +69,8 @@ int main() {
   using namespace intervote;
 #if defined(INTERVOTE_CONSUMER_BUILTINS)
   return decide(builtin_registry(), R"({"box": {"speed": [0, 1.5]}})");
+#elif defined(INTERVOTE_CONSUMER_DRAW)
+  return decide(core_registry(), R"({"box": {"speed": [0, 1.5]}})");
 #elif defined(INTERVOTE_CONSUMER_SIM)
   const sim::SimConfig config;
   sim::validate(config);
