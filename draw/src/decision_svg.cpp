@@ -145,29 +145,44 @@ std::string decision_svg(const Scenario& s, const Decision& dec, const SvgOption
     projected = projected || shape.projected;
     const std::string path = view.path(shape.rings);
     const std::string id = std::to_string(i);
-    defs += "<mask id=\"p" + id +
-            "\" maskUnits=\"userSpaceOnUse\" x=\"0\" y=\"0\" width=\"100%\" height=\"100%\">"
-            "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/><path fill=\"#000\" "
-            "fill-rule=\"evenodd\" d=\"" +
-            path + "\"/></mask>\n";
-    pieces += "<path class=\"piece\" data-id=\"" + id + "\" data-from=\"" +
-              escape(s.behaviors[item.behavior].name) + "\"" +
-              (i < dec.scores.size() ? " data-score=\"" + num(dec.scores[i], -1) + "\"" : "") +
-              " d=\"" + path + "\" fill=\"" + score_colour(t[i]) +
-              "\" fill-opacity=\"0.9\" fill-rule=\"evenodd\"/>\n";
-    edges += "<path class=\"piece-edge\" data-id=\"" + id + "\" d=\"" + path +
-             "\" fill=\"none\" stroke=\"" + behavior_colour(item.behavior) +
-             "\" stroke-width=\"2.6\" stroke-linecap=\"round\" stroke-linejoin=\"round\" "
-             "mask=\"url(#p" +
-             id + ")\"/>\n";
+    // A piece of lower dimension in the plane (a discrete value, a median before the vote) has
+    // no area to fill: it is drawn as a thick stroke in its score's colour, its proposer's
+    // colour at the core, the winner's black around it.
     const Box& h = item.hull;
+    const bool thin = h[cu].lo == h[cu].hi || h[cv].lo == h[cv].hi;
+    const bool won = dec.winner && *dec.winner == i;
+    if (!thin)
+      defs += "<mask id=\"p" + id +
+              "\" maskUnits=\"userSpaceOnUse\" x=\"0\" y=\"0\" width=\"100%\" height=\"100%\">"
+              "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/><path fill=\"#000\" "
+              "fill-rule=\"evenodd\" d=\"" +
+              path + "\"/></mask>\n";
+    const std::string score =
+        i < dec.scores.size() ? " data-score=\"" + num(dec.scores[i], -1) + "\"" : "";
+    const std::string from = " data-from=\"" + escape(s.behaviors[item.behavior].name) + "\"";
+    if (thin && won)
+      pieces += "<path class=\"winner\" data-id=\"" + id + "\" d=\"" + path +
+                "\" fill=\"none\" stroke=\"#000\" stroke-width=\"12\" stroke-linecap=\"round\" "
+                "stroke-linejoin=\"round\"/>\n";
+    pieces +=
+        "<path class=\"piece\" data-id=\"" + id + "\"" + from + score + " d=\"" + path +
+        (thin ? "\" fill=\"none\" stroke=\"" + score_colour(t[i]) +
+                    "\" stroke-width=\"8\" stroke-linecap=\"round\" stroke-linejoin=\"round\"/>\n"
+              : "\" fill=\"" + score_colour(t[i]) +
+                    "\" fill-opacity=\"0.9\" fill-rule=\"evenodd\"/>\n");
+    edges += "<path class=\"piece-edge\" data-id=\"" + id + "\" d=\"" + path +
+             "\" fill=\"none\" stroke=\"" + behavior_colour(item.behavior) + "\" stroke-width=\"" +
+             (thin ? "2.4" : "2.6") + "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"" +
+             (thin ? "" : " mask=\"url(#p" + id + ")\"") + "/>\n";
     Point mid = midpoint(d, h);
     const auto p = view.at({mid[cu], mid[cv]});
-    ids += "<text class=\"piece-id\" x=\"" + num(p[0]) + "\" y=\"" + num(p[1] + 4) +
-           "\" text-anchor=\"middle\" font-size=\"11\" font-weight=\"bold\" fill=\"#000\" "
+    // Beside a thin piece, on an area's middle.
+    ids += "<text class=\"piece-id\" x=\"" + num(thin ? p[0] + 7 : p[0]) + "\" y=\"" +
+           num(thin ? p[1] - 6 : p[1] + 4) + "\" text-anchor=\"" + (thin ? "start" : "middle") +
+           "\" font-size=\"11\" font-weight=\"bold\" fill=\"#000\" "
            "stroke=\"#fff\" stroke-width=\"2.5\" paint-order=\"stroke\">" +
            id + "</text>\n";
-    if (dec.winner && *dec.winner == i)
+    if (won && !thin)
       winner = "<path class=\"winner\" data-id=\"" + id + "\" d=\"" + path +
                "\" fill=\"none\" stroke=\"#000\" stroke-width=\"5.6\" "
                "stroke-linejoin=\"round\" stroke-linecap=\"round\" mask=\"url(#p" +
@@ -245,7 +260,7 @@ std::string decision_svg(const Scenario& s, const Decision& dec, const SvgOption
     legend += "<rect x=\"" + num(lx) + "\" y=\"" + num(ly - 10) +
               "\" width=\"22\" height=\"12\" fill=\"url(#legend-" + escape(kind) +
               ")\" stroke=\"#888\" stroke-width=\"0.5\"/>\n" +
-              line(lx + 28, ly, "forbidden by a " + kind + " restriction");
+              line(lx + 28, ly, "forbidden by " + kind);
   }
   legend += "</g>\n";
 

@@ -39,23 +39,24 @@ std::string PlaneView::path(const std::vector<UVRing>& rings) const {
     for (std::size_t k = 0; k < ring.size(); ++k) {
       const UV& a = ring[k];
       const UV& b = ring[(k + 1) % ring.size()];
-      // In polar an edge is followed in small steps of the angle (a degree or two).
+      // In polar an edge is followed in steps of at most 4 degrees of the angle (a chord then
+      // departs from the arc by under 0.3 % of its radius); points to a tenth of a pixel.
       int steps = 1;
       if (polar_) {
         const Component& ca = angle_is_u_ ? cu_ : cv_;
         const double da = std::fabs((angle_is_u_ ? b[0] - a[0] : b[1] - a[1]) / ca.width());
-        steps = std::max(1, static_cast<int>(std::ceil(da * 180)));
+        steps = std::max(1, static_cast<int>(std::ceil(da * 90)));
       }
       if (k == 0) {
         const auto p = at(a);
-        d += "M" + num(p[0]) + " " + num(p[1]);
+        d += "M" + num(p[0], 1) + " " + num(p[1], 1);
       }
       if (ring.size() == 1) break;
       const int last = k + 1 == ring.size() ? steps - 1 : steps;  // Z closes the last edge
       for (int i = 1; i <= last; ++i) {
         const double t = static_cast<double>(i) / steps;
         const auto p = at({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
-        d += "L" + num(p[0]) + " " + num(p[1]);
+        d += "L" + num(p[0], 1) + " " + num(p[1], 1);
       }
     }
     d += "Z";

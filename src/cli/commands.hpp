@@ -17,5 +17,6 @@ Command add_experiment(CLI::App& app);
 Command add_merge(CLI::App& app);
 Command add_export(CLI::App& app);
 Command add_growth(CLI::App& app);
+Command add_replay(CLI::App& app);
 
 }  // namespace intervote::cli

@@ -15,9 +15,9 @@ int main(int argc, char** argv) {
     CLI::App app{"intervote: action selection by voting over continuous alternatives"};
     app.set_version_flag("--version", std::string("intervote ") + kVersion);
     app.require_subcommand(1);
-    std::vector<cli::Command> commands{cli::add_decide(app),     cli::add_vote(app),
-                                       cli::add_experiment(app), cli::add_merge(app),
-                                       cli::add_export(app),     cli::add_growth(app)};
+    std::vector<cli::Command> commands{
+        cli::add_decide(app), cli::add_vote(app),   cli::add_experiment(app), cli::add_merge(app),
+        cli::add_export(app), cli::add_growth(app), cli::add_replay(app)};
     try {
       app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
