@@ -53,6 +53,7 @@ el("rect", {x: X(0), y: Y(run.height), width: run.width * cell, height: run.heig
 el("rect", {class: "target", x: X(run.target[0]), y: Y(run.target[1] + 1), width: cell, height: cell,
             fill: "#2ca02c", "fill-opacity": 0.35, stroke: "#2ca02c", "stroke-width": 2}, base);
 const obstacles = el("g", {class: "obstacles"}, grid);
+const seen = el("g", {class: "perceived"}, grid);
 const path = el("polyline", {class: "trajectory", fill: "none", stroke: "#1f77b4",
                              "stroke-width": 2, "stroke-linejoin": "round"}, grid);
 const agent = el("circle", {class: "agent", r: cell * 0.3, fill: "#1f77b4", stroke: "#fff",
@@ -72,6 +73,15 @@ function show(k) {
   for (const [x, y] of (f || run.frames[0] || {obstacles: []}).obstacles)
     el("rect", {x: X(x), y: Y(y + 1), width: cell, height: cell, fill: "#555"}, obstacles);
   marks.replaceChildren();
+  seen.replaceChildren();
+  if (f) {  // what the agent perceived, from where it decided (its position before the step)
+    const [px, py] = k > 1 ? run.frames[k - 2].position : run.start;
+    el("circle", {cx: X(px), cy: Y(py), r: run.radius * cell, fill: "none", stroke: "#d62728",
+                  "stroke-dasharray": "4 3", "stroke-opacity": 0.7}, seen);
+    for (const [x, y] of f.perceived)
+      el("rect", {x: X(x) + 1.5, y: Y(y + 1) + 1.5, width: cell - 3, height: cell - 3, fill: "none",
+                  stroke: "#d62728", "stroke-width": 2.5}, seen);
+  }
   const points = [run.start];
   for (let i = 0; i < k; ++i) {
     const g = run.frames[i];
@@ -129,6 +139,8 @@ function selftest() {
     const locks = run.frames.slice(0, k).filter(g => g.lock !== "none").length;
     if (marks.childElementCount !== locks) bad.push(`frame ${k}: ${marks.childElementCount} lock marks`);
     if (f && !decision.querySelector("svg.intervote-decision .plot")) bad.push(`frame ${k}: no decision`);
+    if (f && seen.querySelectorAll("rect").length !== f.perceived.length)
+      bad.push(`frame ${k}: perceived cells misdrawn`);
   }
   bad.push(...errors);
   document.title = bad.length ? "selftest failed: " + bad.slice(0, 5).join("; ")
@@ -143,11 +155,19 @@ if (hash === "#selftest") selftest();
 else show(hash.startsWith("#step=") ? Math.min(run.frames.length, Number(hash.slice(6)) || 0) : 0);
 )js";
 
+std::string cells(const std::vector<std::array<int, 2>>& cs) {
+  std::string j = "[";
+  for (std::size_t i = 0; i < cs.size(); ++i)
+    j += (i ? ",[" : "[") + std::to_string(cs[i][0]) + "," + std::to_string(cs[i][1]) + "]";
+  return j + "]";
+}
+
 std::string frames_json(const ReplayRun& run) {
-  std::string j =
-      "{\"width\":" + std::to_string(run.width) + ",\"height\":" + std::to_string(run.height) +
-      ",\"start\":[" + num(run.start[0], -1) + "," + num(run.start[1], -1) + "],\"target\":[" +
-      std::to_string(run.target[0]) + "," + std::to_string(run.target[1]) + "],\"frames\":[";
+  std::string j = "{\"width\":" + std::to_string(run.width) +
+                  ",\"height\":" + std::to_string(run.height) + ",\"start\":[" +
+                  num(run.start[0], -1) + "," + num(run.start[1], -1) + "],\"target\":[" +
+                  std::to_string(run.target[0]) + "," + std::to_string(run.target[1]) +
+                  "],\"radius\":" + num(run.perception_radius, -1) + ",\"frames\":[";
   for (std::size_t k = 0; k < run.frames.size(); ++k) {
     const ReplayFrame& f = run.frames[k];
     j += (k ? ",{" : "{");
@@ -155,11 +175,7 @@ std::string frames_json(const ReplayRun& run) {
          num(f.position[1], -1) + "],\"lock\":\"" + escape(f.lock) +
          "\",\"agenda\":" + std::to_string(f.agenda) + ",\"action\":";
     j += f.action ? "[" + num((*f.action)[0], -1) + "," + num((*f.action)[1], -1) + "]" : "null";
-    j += ",\"obstacles\":[";
-    for (std::size_t i = 0; i < f.obstacles.size(); ++i)
-      j += (i ? ",[" : "[") + std::to_string(f.obstacles[i][0]) + "," +
-           std::to_string(f.obstacles[i][1]) + "]";
-    j += "]}";
+    j += ",\"obstacles\":" + cells(f.obstacles) + ",\"perceived\":" + cells(f.perceived) + "}";
   }
   return j + "]}";
 }
@@ -179,7 +195,9 @@ std::string replay_html(const ReplayRun& run) {
        "<div id=\"legend\"><span class=\"swatch\" style=\"background:#555\"></span>obstacle"
        "<span class=\"swatch\" style=\"background:#9fd39f\"></span>target"
        "<span class=\"swatch\" style=\"background:#1f77b4;border-radius:6px\"></span>agent "
-       "and trajectory<br><span style=\"color:#d62728;margin-left:10px\">&#x2716;</span> "
+       "and trajectory<span class=\"swatch\" style=\"border:2px solid #d62728\"></span>"
+       "perceived (within the dashed radius)<br><span "
+       "style=\"color:#d62728;margin-left:10px\">&#x2716;</span> "
        "locked: no action <span style=\"color:#ff7f0e;margin-left:10px\">&#x2716;</span> "
        "locked: blocked move. Arrow keys step; the slider picks a step.</div></div>\n"
        "<div id=\"decision\"></div></div>\n";

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "commands.hpp"
@@ -79,6 +80,7 @@ Command add_replay(CLI::App& app) {
             const sim::Cell start = setup.config.start_cell(), target = setup.config.target_cell();
             page.start = {start.x + 0.5, start.y + 0.5};
             page.target = {target.x, target.y};
+            page.perception_radius = setup.config.perception_radius;
             std::ostringstream title;
             title << "intervote replay: run " << run.id << " (" << run.method << ", change rate "
                   << run.rate << " %, run " << run.run << ")";
@@ -86,6 +88,7 @@ Command add_replay(CLI::App& app) {
             draw::SvgOptions svg;
             svg.size = 300;
             std::size_t k = 0;
+            sim::Vec2 before{page.start[0], page.start[1]};
             const sim::StepObserver observer = [&](const sim::StepRecord& r) {
               if (k >= run.steps.size())
                 throw InputError("--run", "run " + std::to_string(run.id) +
@@ -96,6 +99,11 @@ Command add_replay(CLI::App& app) {
               f.step = r.step;
               for (const sim::Cell& c : r.world->obstacles())
                 f.obstacles.push_back({c.x, c.y});
+              // What the agent perceived where it decided (the episode perceives the same way).
+              for (const sim::Cell& c : r.world->perceive(before, setup.config.perception_radius,
+                                                          setup.config.edge_as_obstacles))
+                f.perceived.push_back({c.x, c.y});
+              before = r.position;
               f.position = {r.position.x, r.position.y};
               f.lock = lock_name(r.lock);
               if (r.action) f.action = std::array<double, 2>{(*r.action)[0], (*r.action)[1]};

@@ -12,6 +12,7 @@ namespace intervote::draw {
 struct ReplayFrame {
   std::size_t step = 0;                         // 1, 2, ...
   std::vector<std::array<int, 2>> obstacles;    // obstacle cells (column, row) during the step
+  std::vector<std::array<int, 2>> perceived;    // the cells perceived (off the grid, with edges)
   std::array<double, 2> position{};             // the agent after the step (x, y)
   std::string lock = "none";                    // "none", or why it stayed: "no_action", "blocked"
   std::optional<std::array<double, 2>> action;  // (speed, heading) chosen, if any
@@ -25,6 +26,7 @@ struct ReplayRun {
   int width = 0, height = 0;        // cells
   std::array<double, 2> start{};    // the agent before the first step
   std::array<int, 2> target{};      // the target cell
+  double perception_radius = 0;     // drawn around the agent where it decided
   std::vector<ReplayFrame> frames;  // in step order
 };
 
