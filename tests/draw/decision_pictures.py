@@ -6,7 +6,8 @@ usage: decision_pictures.py INTERVOTE EXAMPLES WORKDIR
 
 For each example (the vote-*.json ballot files are not scenarios):
 - --regions: every agenda entry has a "region" of its "kind"; its boxes, cells, parts or
-  polygons lie within the entry's hull on the linear components, and reach its bounds;
+  polygons lie within the entry's hull on the linear components, and reach its bounds; a kept
+  polygon's hole is some piece's hole (polygon-hole.json: Wander's alternative covers it);
 - --svg (over more than two components with --plane speed,heading): the file parses as XML;
   one piece per agenda entry, in order, from the entry's behaviour; the winner's outline iff
   there is a winner, on its entry; one restriction shape per restriction; every behaviour named
@@ -166,6 +167,14 @@ def main():
         decision = json.loads(out.stdout)
         for entry in decision["agenda"]:
             check_region(path.name, entry, scenario["domain"])
+        # A polygon's hole that an alternative covers whole is a hole of that piece's region.
+        given = [frozenset(map(tuple, h)) for b in scenario["behaviors"]
+                 for r in b.get("restrict", []) for h in r.get("keep", {}).get("polygon", {})
+                 .get("holes", [])]
+        found = [frozenset(map(tuple, h)) for e in decision["agenda"]
+                 for p in e["region"].get("polygons", []) for h in p["holes"]]
+        if given and not any(h in found for h in given):
+            fail(f"{path.name}: no region has the hole {sorted(given[0])} (holes: {found})")
         check_picture(path.name, scenario, decision, svg)
     if seen < 7:
         fail(f"only {seen} scenarios in {examples}")
