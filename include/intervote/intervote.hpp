@@ -27,6 +27,7 @@
 #include "intervote/region/paved_region.hpp"
 #include "intervote/region/paving_options.hpp"
 #include "intervote/region/region.hpp"
+#include "intervote/region/region_shape.hpp"
 #include "intervote/restriction/box_restriction.hpp"
 #include "intervote/restriction/distances.hpp"
 #include "intervote/restriction/feasible.hpp"

@@ -11,3 +11,4 @@ intervote_cgal_test(test_cgal_scenario scenario_test.cpp)
 intervote_cgal_test(test_cgal_seam polygon_seam_test.cpp)
 # The cases also use the exact types (intervote/cgal/exact.hpp).
 target_link_libraries(test_cgal_cases PRIVATE intervote::cgal_exact)
+intervote_cgal_test(test_cgal_shape polygon_shape_test.cpp)

@@ -99,6 +99,51 @@ TEST(PavedRegion, DiscIsPavedWithinTheTolerance) {
   EXPECT_FALSE(r->contains({0.0, 2.0}));
 }
 
+// Region::shape: the paving's cells, inside cells within the disc, boundary cells across its
+// circle (each told by the cell's nearest and farthest points from the centre, computed here).
+TEST(PavedRegion, ShapeIsThePavingsCellsMarkedInsideOrBoundary) {
+  const auto d = plane();
+  const RegionPtr r = std::make_shared<Disc>(0, 0, 1)->apply(square(d));
+  const RegionShape shape = r->shape();
+  EXPECT_EQ(shape.kind, "paved");
+  EXPECT_TRUE(shape.exact);
+  ASSERT_EQ(shape.cells.size(), r->size());
+  std::size_t inside = 0, boundary = 0;
+  for (const RegionShape::Cell& c : shape.cells) {
+    const double fx = std::max(std::fabs(c.box[0].lo), std::fabs(c.box[0].hi));
+    const double fy = std::max(std::fabs(c.box[1].lo), std::fabs(c.box[1].hi));
+    const double nx = c.box[0].lo > 0 ? c.box[0].lo : c.box[0].hi < 0 ? -c.box[0].hi : 0;
+    const double ny = c.box[1].lo > 0 ? c.box[1].lo : c.box[1].hi < 0 ? -c.box[1].hi : 0;
+    if (c.inside) {
+      ++inside;
+      EXPECT_LE(std::hypot(fx, fy), 1.0);
+    } else {
+      ++boundary;
+      EXPECT_LT(std::hypot(nx, ny), 1.0);
+      EXPECT_GT(std::hypot(fx, fy), 1.0);
+    }
+  }
+  EXPECT_GT(inside, 0u);
+  EXPECT_GT(boundary, 0u);
+}
+
+// A union of boxes is its boxes, all inside: the square minus its middle is four boxes of
+// total area 16 - 1.
+TEST(PavedRegion, ABoxRegionsShapeIsItsBoxes) {
+  const auto d = plane();
+  const RegionPtr r = square(d)->forbid(Box{{-0.5, 0.5}, {-0.5, 0.5}});
+  const RegionShape shape = r->shape();
+  EXPECT_EQ(shape.kind, "box");
+  EXPECT_TRUE(shape.exact);
+  ASSERT_EQ(shape.cells.size(), 4u);
+  double area = 0;
+  for (const RegionShape::Cell& c : shape.cells) {
+    EXPECT_TRUE(c.inside);
+    area += (c.box[0].hi - c.box[0].lo) * (c.box[1].hi - c.box[1].lo);
+  }
+  EXPECT_DOUBLE_EQ(area, 15);
+}
+
 TEST(PavedRegion, ForbiddingTheMiddleSplitsTheDiscInTwo) {
   const auto d = plane();
   RegionPtr r = std::make_shared<Disc>(0, 0, 1)->apply(square(d));
