@@ -54,7 +54,7 @@ el("rect", {class: "target", x: X(run.target[0]), y: Y(run.target[1] + 1), width
             fill: "#2ca02c", "fill-opacity": 0.35, stroke: "#2ca02c", "stroke-width": 2}, base);
 const obstacles = el("g", {class: "obstacles"}, grid);
 const seen = el("g", {class: "perceived"}, grid);
-const path = el("polyline", {class: "trajectory", fill: "none", stroke: "#1f77b4",
+const path = el("path", {class: "trajectory", fill: "none", stroke: "#1f77b4",
                              "stroke-width": 2, "stroke-linejoin": "round"}, grid);
 const agent = el("circle", {class: "agent", r: cell * 0.3, fill: "#1f77b4", stroke: "#fff",
                             "stroke-width": 1.5}, grid);
@@ -92,7 +92,12 @@ function show(k) {
     el("path", {class: "lock " + g.lock, d: `M${X(x) - 5} ${Y(y) - 5}l10 10m0 -10l-10 10`,
                 stroke: c, "stroke-width": 2.5}, marks);
   }
-  path.setAttribute("points", points.map(p => X(p[0]) + "," + Y(p[1])).join(" "));
+  // A move across a wrapping edge is not drawn across the grid: the line breaks there.
+  path.setAttribute("d", points.map((p, i) => {
+    const q = points[Math.max(0, i - 1)];
+    const jump = Math.abs(p[0] - q[0]) > run.width / 2 || Math.abs(p[1] - q[1]) > run.height / 2;
+    return (i === 0 || jump ? "M" : "L") + X(p[0]) + " " + Y(p[1]);
+  }).join(""));
   const p = points[points.length - 1];
   agent.setAttribute("cx", X(p[0]));
   agent.setAttribute("cy", Y(p[1]));

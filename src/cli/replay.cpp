@@ -77,8 +77,11 @@ Command add_replay(CLI::App& app) {
             draw::ReplayRun page;
             page.width = setup.config.width;
             page.height = setup.config.height;
-            const sim::Cell start = setup.config.start_cell(), target = setup.config.target_cell();
-            page.start = {start.x + 0.5, start.y + 0.5};
+            sim::Episode episode = rerun(run, setup);
+            // Where the episode put the agent and the target (a random placement draws them).
+            const sim::Vec2 start = episode.agent().position;
+            const sim::Cell target = episode.world().target();
+            page.start = {start.x, start.y};
             page.target = {target.x, target.y};
             page.perception_radius = setup.config.perception_radius;
             std::ostringstream title;
@@ -88,8 +91,8 @@ Command add_replay(CLI::App& app) {
             draw::SvgOptions svg;
             svg.size = 300;
             std::size_t k = 0;
-            sim::Vec2 before{page.start[0], page.start[1]};
-            const sim::StepObserver observer = [&](const sim::StepRecord& r) {
+            sim::Vec2 before = start;
+            const auto add_frame = [&](const sim::StepRecord& r) {
               if (k >= run.steps.size())
                 throw InputError("--run", "run " + std::to_string(run.id) +
                                               " recomputed takes more steps than its trace's " +
@@ -101,7 +104,7 @@ Command add_replay(CLI::App& app) {
                 f.obstacles.push_back({c.x, c.y});
               // What the agent perceived where it decided (the episode perceives the same way).
               for (const sim::Cell& c : r.world->perceive(before, setup.config.perception_radius,
-                                                          setup.config.edge_as_obstacles))
+                                                          setup.config.edge == sim::Edge::obstacle))
                 f.perceived.push_back({c.x, c.y});
               before = r.position;
               f.position = {r.position.x, r.position.y};
@@ -118,7 +121,8 @@ Command add_replay(CLI::App& app) {
               f.decision_svg = draw::decision_svg(s, d, svg);
               page.frames.push_back(std::move(f));
             };
-            rerun(run, setup, observer);
+            while (!episode.done())
+              add_frame(episode.step());
             if (k != run.steps.size())
               throw InputError("--run", "run " + std::to_string(run.id) + " recomputed takes " +
                                             std::to_string(k) + " steps, its trace " +

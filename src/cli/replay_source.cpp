@@ -96,6 +96,7 @@ StoredRun read_stored_run(const std::string& file, std::int64_t id) {
     out.rate = row.real("rate");
     out.run = static_cast<std::size_t>(row.integer("run"));
     out.seed = seed_of(row.text("seed"), "runs.seed");
+    out.world_seed = seed_of(row.text("world_seed"), "runs.world_seed");
     try {
       out.parameters = nlohmann::json::parse(row.text("parameters"));
     } catch (const nlohmann::json::exception&) {
@@ -138,9 +139,9 @@ RunSetup run_setup(const StoredRun& run) {
   throw InputError("experiments.parameters.methods", "no method '" + run.method + "'");
 }
 
-sim::RunResult rerun(const StoredRun& run, const RunSetup& setup,
-                     const sim::StepObserver& observer) {
-  return sim::run_episode(setup.config, setup.method, run.rate, run.run, run.seed, &observer);
+sim::Episode rerun(const StoredRun& run, const RunSetup& setup) {
+  return sim::Episode(setup.config, setup.method, run.rate,
+                      sim::RunSeeds{run.world_seed, run.seed});
 }
 
 }  // namespace intervote::cli

@@ -31,8 +31,9 @@ struct StoredRun {
   std::string method;
   double rate = 0;
   std::size_t run = 0;
-  std::uint64_t seed = 0;
-  nlohmann::json parameters;  // the experiment's canonical parameters
+  std::uint64_t seed = 0;        // the decisions' (runs.seed)
+  std::uint64_t world_seed = 0;  // the world's (runs.world_seed): obstacles, their moves, placement
+  nlohmann::json parameters;     // the experiment's canonical parameters
   std::vector<StoredStep> steps;
 };
 
@@ -48,8 +49,8 @@ struct RunSetup {
 };
 RunSetup run_setup(const StoredRun& run);
 
-// The run's episode computed again, each step handed to `observer` (the run's result back).
-sim::RunResult rerun(const StoredRun& run, const RunSetup& setup,
-                     const sim::StepObserver& observer);
+// The run's episode again, before its first step (the agent at its start, the world's
+// target set): stepped to the end, it is the stored run.
+sim::Episode rerun(const StoredRun& run, const RunSetup& setup);
 
 }  // namespace intervote::cli
