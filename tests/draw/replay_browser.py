@@ -11,8 +11,9 @@ usage: replay_browser.py INTERVOTE WORKDIR
 3. A screenshot of a middle frame shows the grid: its obstacle-coloured pixels are the run's
    obstacle count (from the experiment's parameters) times a cell's area, within 10 %, and the
    grid lines and the target are there.
-4. Refusals, exit status 2 naming what is wrong: an unknown run id, an untraced run, a file that
-   is not a database.
+4. Refusals, exit status 2 naming what is wrong: an unknown run id, an untraced run, a trace
+   that the recomputed run does not match (a step's position changed), a file that is not a
+   database.
 Exits 77 (skipped) when no Chromium is installed; 1 listing every failure.
 """
 
@@ -129,8 +130,13 @@ def main():
         if int((rgb != 255).any(axis=2).sum()) < 0.05 * rgb.shape[0] * rgb.shape[1]:
             fail("screenshot: nearly blank")
 
-    # 4. Refusals.
+    # 4. Refusals; a trace that is not the run's (one step moved) names the step.
+    tampered = work / "tampered.sqlite"
+    tampered.write_bytes(db.read_bytes())
+    with sqlite3.connect(tampered) as c:
+        c.execute("UPDATE steps SET x = x + 0.25 WHERE run = ? AND step = 3", (rid,))
     for args, words in (([str(db), "--run", "999"], ["--run", "no run 999"]),
+                        ([str(tampered), "--run", str(rid)], ["differs", "at step 3 (position)"]),
                         ([str(plain), "--run", "1"], ["no trace", "--trace"]),
                         ([str(page), "--run", "1"], ["not an intervote results database"])):
         out = run(intervote, "replay", *args, "--html", str(work / "x.html"))
