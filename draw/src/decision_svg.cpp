@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "intervote/arbiter/arbiter.hpp"
 #include "intervote/error.hpp"
 #include "intervote/region/box_region.hpp"
 #include "intervote/restriction/restriction.hpp"
@@ -291,6 +292,9 @@ std::string decision_svg(const Scenario& s, const Decision& dec, const SvgOption
   else if (!s.options.baseline)
     caption.push_back("Locked: no alternative survived the restrictions" +
                       std::string(dec.fallback ? "; the action is the fallback's." : "."));
+  else
+    caption.push_back("No vote: the baseline " + std::string(s.options.baseline->name()) +
+                      " decided" + (dec.action ? "." : ", and found no action (locked)."));
   if (dec.action) caption.push_back("Action: " + point_text(d, *dec.action) + ".");
 
   const double plot_bottom = top + 2 * r + (view.polar() ? 24 : 40);
