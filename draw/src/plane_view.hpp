@@ -52,7 +52,6 @@ class PlaneView {
   bool polar_;
   bool angle_is_u_ = false;  // polar: which component is the angle
   double cx_, cy_, r_;
-  double inner_ = 0;  // polar: radius of the linear component's min (a small hole at the centre)
 };
 
 }  // namespace intervote::draw::detail
