@@ -9,7 +9,7 @@ pybind11_add_module(intervote_python MODULE NO_EXTRAS src/module.cpp src/behavio
 set_target_properties(intervote_python PROPERTIES OUTPUT_NAME _intervote
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/intervote)
 target_link_libraries(intervote_python PRIVATE intervote::core intervote::io intervote::builtins
-                      intervote::sim intervote::experiment intervote_warnings)
+                      intervote::sim intervote::experiment intervote::draw intervote_warnings)
 
 set(INTERVOTE_PYTHON_FILES intervote/__init__.py intervote/results.py)
 foreach(file ${INTERVOTE_PYTHON_FILES})

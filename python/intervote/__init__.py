@@ -7,7 +7,8 @@ One decision on a scenario, as the `intervote decide` program prints it::
 
 The library's objects for a loop of decisions (Domain, Alternative, Restriction, Behavior,
 Options, ActionSelector, Decision), the grid-world experiment into SQLite (experiment) and its
-reader (read_experiments, read_runs, read_steps). See docs/python.md.
+reader (read_experiments, read_runs, read_steps), and the picture of a decision as SVG text
+(draw). See docs/python.md.
 """
 
 from ._intervote import (
@@ -24,6 +25,7 @@ from ._intervote import (
     Options,
     Restriction,
     decide,
+    draw,
     experiment,
     kinds,
 )
@@ -42,6 +44,7 @@ __all__ = [
     "Options",
     "Restriction",
     "decide",
+    "draw",
     "experiment",
     "kinds",
     "read_experiments",

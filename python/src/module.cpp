@@ -4,7 +4,9 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <array>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -15,12 +17,14 @@
 
 #include "bindings.hpp"
 #include "intervote/builtins.hpp"
+#include "intervote/draw/decision_svg.hpp"
 #include "intervote/error.hpp"
 #include "intervote/experiment/setup.hpp"
 #include "intervote/experiment/store.hpp"
 #include "intervote/experiment/summary.hpp"
 #include "intervote/experiment/sweep.hpp"
 #include "intervote/io/json_input.hpp"
+#include "intervote/io/region_json.hpp"
 #include "intervote/pipeline/action_selector.hpp"
 #include "intervote/version.hpp"
 
@@ -162,19 +166,40 @@ Scenario read_scenario(py::handle scenario) {
                        py::str(py::type::handle_of(scenario).attr("__name__")).cast<std::string>());
 }
 
-py::dict decide(py::handle scenario) {
+// The scenario's decision, with the GIL released: one workspace per thread, reused from call to
+// call as the program's --repeat does.
+Decision decide_released(const Scenario& s) {
+  py::gil_scoped_release release;
+  thread_local Workspace workspace;
+  const ActionSelector selector(s.domain, s.options);
+  return selector.decide(s.behaviors, s.current, selector.options().vote.seed, workspace);
+}
+
+py::dict decide(py::handle scenario, bool regions) {
   const Scenario s = read_scenario(scenario);
-  ordered_json out;
-  {
-    py::gil_scoped_release release;
-    // One workspace per thread, reused from call to call as the program's --repeat does.
-    thread_local Workspace workspace;
-    const ActionSelector selector(s.domain, s.options);
-    const Decision d =
-        selector.decide(s.behaviors, s.current, selector.options().vote.seed, workspace);
-    out = to_json(s, d);
-  }
+  const Decision d = decide_released(s);
+  ordered_json out = to_json(s, d);
+  if (regions) add_regions(s, d, out);  // as `intervote decide --regions`
   return to_python(out);
+}
+
+// `intervote decide FILE --svg OUT` as text: the picture of the scenario's decision.
+std::string draw(py::handle scenario, std::optional<std::vector<std::string>> plane, double size,
+                 const std::string& title) {
+  const Scenario s = read_scenario(scenario);
+  draw::SvgOptions options;
+  if (plane) {
+    if (plane->size() != 2)
+      throw InputError("plane",
+                       "expected two component names, got " + std::to_string(plane->size()));
+    options.plane = std::array<std::string, 2>{(*plane)[0], (*plane)[1]};
+  }
+  if (!(size > 0) || !std::isfinite(size) || size > 100000)
+    throw InputError("size", "must be a positive number of pixels, at most 100000");
+  options.size = size;
+  options.title = title;
+  const Decision d = decide_released(s);
+  return draw::decision_svg(s, d, options);
 }
 
 std::string number_text(double v) {
@@ -322,10 +347,17 @@ PYBIND11_MODULE(_intervote, m) {
   m.doc() = "intervote: action selection by voting over continuous alternatives (docs/python.md)";
   m.attr("__version__") = intervote::kVersion;
   add_errors(m);
-  m.def("decide", &decide, "scenario"_a,
+  m.def("decide", &decide, "scenario"_a, py::kw_only(), "regions"_a = false,
         "One decision on a scenario (a dict, JSON text or a path to a scenario file, "
         "docs/scenario-format.md): the dict `intervote decide FILE` prints, the same keys and "
-        "values. Raises InputError naming the field of invalid input, LimitError past a limit.");
+        "values; regions=True adds each agenda entry's exact region, as `decide --regions`. "
+        "Raises InputError naming the field of invalid input, LimitError past a limit.");
+  m.def("draw", &draw, "scenario"_a, py::kw_only(), "plane"_a = py::none(), "size"_a = 360.0,
+        "title"_a = "",
+        "The picture of a scenario's decision as SVG text, as `intervote decide FILE --svg OUT` "
+        "draws it (docs/visualisation.md): plane names the two components drawn (required over "
+        "more than two), size the plot's side in pixels, title a heading. Raises InputError on "
+        "'plane' or 'size'.");
   m.def("experiment", &run_experiment, "db"_a, "config"_a = py::none(), py::kw_only(),
         "runs"_a = py::none(), "methods"_a = py::none(), "rates"_a = py::none(),
         "seed"_a = py::none(), "jobs"_a = 1, "shard"_a = "", "trace"_a = false,
