@@ -17,7 +17,7 @@ target_compile_features(intervote_draw PUBLIC cxx_std_20)
 target_link_libraries(intervote_draw PUBLIC intervote::io intervote::core
                       PRIVATE $<BUILD_INTERFACE:intervote_warnings>)
 # This library writes text by concatenating strings throughout; GCC 12 warns falsely on that at
-# -O3 (-Wrestrict on a literal + std::string, GCC bug 105329).
+# -O3 (-Wrestrict on a literal + std::string, a false positive of GCC 12).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(intervote_draw PRIVATE -Wno-restrict)
 endif()
