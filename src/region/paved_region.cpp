@@ -34,7 +34,10 @@ PavingOptions merged(PavingOptions o, const std::vector<RestrictionPtr>& rs) {
 // level or coarser is paved with cells that end exactly on them.
 double split_point(const Component& c, const Interval& v) {
   const double w = c.width();
-  const double lo = v.lo, hi = v.lo + width(c, v);  // an arc unrolled past the seam
+  // The upper bound as it is, or an arc through the seam unrolled past it. Not lo + width: that
+  // may round above v.hi, and a split point on v.hi leaves one half the whole of v, which the
+  // paving would split again without end.
+  const double lo = v.lo, hi = c.circular && v.hi < v.lo ? v.hi + w : v.hi;
   const double u = (lo - c.min) / w;
   // Past 2^-50 of the width the grid is finer than the bounds' doubles (and k + 1 == k).
   for (int j = 0; j <= 50; ++j) {
@@ -46,7 +49,8 @@ double split_point(const Component& c, const Interval& v) {
       const double p = c.min + w * std::ldexp(k, -j);
       if (!(p > lo)) continue;
       if (!(p < hi)) break;
-      return c.circular && p >= c.max ? c.min + w * std::ldexp(k - n, -j) : p;
+      const double m = c.circular && p >= c.max ? c.min + w * std::ldexp(k - n, -j) : p;
+      if (m != v.lo && m != v.hi) return m;  // strictly inside, also once wrapped
     }
   }
   return midpoint(c, v);

@@ -126,3 +126,29 @@ TEST(ScenarioWhere, APavedEntryPrintsItsInnerHull) {
 }
 
 }  // namespace
+
+// Fuzzing finding (fuzz_decide, seed 8081): a paving whose cell's upper bound, unrolled as
+// lo + width, rounded above itself split the cell on that bound, one half the whole cell, and
+// looped without end. The cell [0.5, 1] x [-sqrt(3)/2, 0.75] of the keep-disc paving, cut by
+// y > x, met it. Now the decision ends, and its region is the disc's part below y = x within
+// the proposal: checked at points on either side of each bound.
+TEST(ScenarioWhere, APavingSplitsOnlyStrictlyInsideACell) {
+  const auto s = reader().parse(R"({
+    "domain": [{"name": "x", "min": -4, "max": 2}, {"name": "y", "min": -2, "max": 9}],
+    "behaviors": [
+      {"name": "A", "propose": {"x": [0, 1], "y": [-1, 2]},
+       "restrict": [{"keep": {"where": "x^2 + y^2 <= 1"}}]},
+      {"name": "B", "restrict": [{"forbid": {"where": "y > x"}}]}]})");
+  const intervote::ActionSelector selector(s.domain, s.options);
+  const intervote::Decision d = selector.decide(s.behaviors, s.current, 1);
+  ASSERT_EQ(d.agenda.size(), 1u);
+  const intervote::Region& r = *d.agenda[0].region;
+  EXPECT_TRUE(r.contains(Point{0.5, 0}));
+  EXPECT_TRUE(r.contains(Point{0.6, -0.7}));
+  EXPECT_FALSE(r.contains(Point{0.2, 0.5}));    // above y = x
+  EXPECT_FALSE(r.contains(Point{0.9, -0.6}));   // outside the disc
+  EXPECT_FALSE(r.contains(Point{-0.1, -0.5}));  // left of the proposal
+  ASSERT_TRUE(d.action.has_value());
+  EXPECT_LE((*d.action)[1], (*d.action)[0]);
+  EXPECT_LE((*d.action)[0] * (*d.action)[0] + (*d.action)[1] * (*d.action)[1], 1.0);
+}
