@@ -32,23 +32,25 @@ def turn(a, b):
 
 def move_shares(db, experiment, method):
     south = moves = big = turns = 0
-    runs = db.execute("SELECT id FROM runs WHERE experiment = ? AND method = ?",
-                      (experiment, method)).fetchall()
-    if not runs:
-        raise UsageError(f"no runs of {method}")
-    for (run,) in runs:
-        last = None
-        for speed, heading, lock in db.execute(
-                "SELECT speed, heading, lock FROM steps WHERE run = ? ORDER BY step", (run,)):
-            if lock is not None or speed is None or speed <= 0 or heading is None:
-                continue
-            moves += 1
-            south += heading == 180.0
-            if last is not None:
-                turns += 1
-                big += turn(heading, last) > 60
-            last = heading
+    last_run, last = None, None
+    # One query for the method's traced steps, run by run (not a query a run).
+    for run, speed, heading, lock in db.execute(
+            "SELECT s.run, s.speed, s.heading, s.lock FROM steps s JOIN runs r ON s.run = r.id "
+            "WHERE r.experiment = ? AND r.method = ? ORDER BY s.run, s.step", (experiment, method)):
+        if run != last_run:
+            last_run, last = run, None
+        if lock is not None or speed is None or speed <= 0 or heading is None:
+            continue
+        moves += 1
+        south += heading == 180.0
+        if last is not None:
+            turns += 1
+            big += turn(heading, last) > 60
+        last = heading
     if moves == 0:
+        if db.execute("SELECT 1 FROM runs WHERE experiment = ? AND method = ?",
+                      (experiment, method)).fetchone() is None:
+            raise UsageError(f"no runs of {method}")
         raise UsageError(f"{method}: no traced moves (run the experiment with --trace)")
     return 100.0 * south / moves, 100.0 * big / turns if turns else math.nan, moves
 
